@@ -1,0 +1,20 @@
+#pragma once
+// Every subcommand of mensura-cli: one file each, thin (parse, call core, print).
+// Each takes the arguments after the subcommand name and returns the exit code.
+
+namespace mensura::cli {
+
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  int (*run)(int argc, char** argv);
+};
+
+int runMeasure(int argc, char** argv);
+
+inline constexpr Subcommand subcommands[] = {
+    {"measure", "measure a mesh with a training set's measurements, or one ad-hoc circumference",
+     runMeasure},
+};
+
+} // namespace mensura::cli

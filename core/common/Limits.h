@@ -1,0 +1,23 @@
+#pragma once
+// Size limits past which input is refused with an InputError that names the limit, instead of
+// running out of memory. Chosen so that the largest real registered sets fit with a wide margin
+// (CAESAR-style sets: a few thousand subjects of ~60k triangles). Documented in docs/limits.md.
+
+#include <cstddef>
+
+namespace mensura {
+
+struct Limits {
+  std::size_t maxFileBytes = std::size_t{2} << 30;   // 2 GiB per mesh or JSON file
+  std::size_t maxVertices = 5'000'000;
+  std::size_t maxFaces = 10'000'000;
+  std::size_t maxSubjects = 20'000;
+  std::size_t maxMeasurements = 1'000;
+  std::size_t maxLandmarks = 10'000;
+  std::size_t maxJsonDepth = 64;
+};
+
+// The limits used when a caller passes none.
+inline constexpr Limits defaultLimits{};
+
+} // namespace mensura

@@ -1,0 +1,78 @@
+#pragma once
+// The vocabulary of a prediction: what the caller asks for (targets and parameters), what it
+// hears while the predictor works (Progress), and what it gets (PredictionResult). The GUI and
+// the CLI format the same PredictionResult; neither recomputes it.
+
+#include "core/mesh/TriangleMesh.h"
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace mensura {
+
+enum class Method {
+  FeatureAnalysis, // "fa": W = B P, clamped at l (Allen et al.)
+  Pca,             // "pca": stage 1 only, minimise E_m over W (paper §4.1)
+  Full             // "full": stage 1 then stage 2 over the vertices (paper §4.2)
+};
+
+enum class Stage { FeatureAnalysis, Stage1, Stage2 };
+
+enum class Stage2Solver {
+  GaussNewton, // sparse normal equations, smoothness part factorised once per model
+  Lbfgs        // the paper's reference: L-BFGS over all vertex coordinates
+};
+
+struct PredictionParameters {
+  Method method = Method::Full;
+  double l = 3.0;        // clamp of each normalised PCA weight, in standard deviations
+  double lambda = 0.1;   // weight of the smoothness energy in stage 2
+  int s = 3;             // relinearisations (geodesic paths, hulls) per stage
+  int maxIterations = 100;              // per optimisation (paper §4.3)
+  double gradientTolerance = 1e-8;      // stop when |grad| is below (paper §4.3)
+  double relativeEnergyTolerance = 1e8 * 2.220446049250313e-16; // 1e8 machine eps (§4.3)
+  Stage2Solver stage2Solver = Stage2Solver::GaussNewton;
+};
+
+// One entry per measurement of the model, in model order; nullopt = not set, to be inferred.
+using Targets = std::vector<std::optional<double>>;
+
+struct Progress {
+  Stage stage = Stage::FeatureAnalysis;
+  int relinearisation = 0; // 0 .. s-1 within the stage
+  int iteration = 0;       // within the current optimisation
+  double energy = 0.0;
+  std::shared_ptr<const Vertices> vertices; // the current shape
+  bool stageFinished = false;               // true on the last report of a stage
+};
+using ProgressCallback = std::function<void(const Progress&)>;
+
+struct MeasurementOutcome {
+  double target = 0.0;  // given, or inferred from the given ones
+  bool inferred = false;
+  double afterFeatureAnalysis = 0.0;
+  double afterStage1 = 0.0; // equals afterFeatureAnalysis for method fa
+  double achieved = 0.0;    // at the end
+  double error() const { return achieved - target; }
+};
+
+struct StageReport {
+  double milliseconds = 0.0;
+  int iterations = 0; // summed over the relinearisations
+  double finalEnergy = 0.0;
+};
+
+struct PredictionResult {
+  Method method = Method::Full;
+  Vertices vertices;                 // the final shape
+  Vertices featureAnalysisVertices;  // the shape shown at once
+  Vertices stage1Vertices;           // the in-shape-space shape (= fa shape for method fa)
+  std::vector<MeasurementOutcome> measurements;
+  StageReport featureAnalysis, stage1, stage2;
+  double mahalanobis = 0.0; // of the final shape's projection onto the PCA space
+};
+
+} // namespace mensura

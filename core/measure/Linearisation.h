@@ -1,0 +1,41 @@
+#pragma once
+// A measurement, frozen at the current shape, as the segments the energies of paper §4 are built
+// from. Every endpoint is a convex combination of at most two mesh vertices, so the optimiser
+// can differentiate through it with the combinatorics (paths, hulls) held fixed.
+
+#include "core/mesh/TriangleMesh.h"
+
+#include <optional>
+#include <vector>
+
+namespace mensura {
+
+// (1 - t) * V[a] + t * V[b]; a vertex itself has a == b and t == 0.
+struct SurfacePoint {
+  int a = 0;
+  int b = 0;
+  double t = 0.0;
+
+  Eigen::Vector3d position(const Vertices& v) const {
+    return (1.0 - t) * v.row(a).transpose() + t * v.row(b).transpose();
+  }
+};
+
+struct Segment {
+  SurfacePoint from;
+  SurfacePoint to;
+};
+
+struct Linearisation {
+  std::vector<Segment> segments;
+  // Set for heights: a segment's length is |axis . (to - from)|, else the Euclidean length.
+  std::optional<Eigen::Vector3d> axis;
+  double value = 0.0; // the measurement: the sum of the segment lengths at linearisation time
+
+  double segmentLength(const Segment& s, const Vertices& v) const {
+    const Eigen::Vector3d d = s.to.position(v) - s.from.position(v);
+    return axis ? std::abs(axis->dot(d)) : d.norm();
+  }
+};
+
+} // namespace mensura

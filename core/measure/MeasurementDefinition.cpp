@@ -1,0 +1,34 @@
+#include "core/measure/MeasurementDefinition.h"
+
+#include <array>
+
+namespace mensura {
+namespace {
+constexpr std::array kindNames{"euclidean", "geodesic", "circumference", "composite", "height"};
+constexpr std::array groupNames{"heights", "lengths", "circumferences", "breadths"};
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> fromName(const std::array<const char*, N>& names, const std::string& text) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (text == names[i]) return static_cast<Enum>(i);
+  return std::nullopt;
+}
+} // namespace
+
+int MeasurementSet::indexOf(const std::string& name) const {
+  for (std::size_t i = 0; i < measurements.size(); ++i)
+    if (measurements[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+const char* toString(MeasurementKind kind) { return kindNames[static_cast<std::size_t>(kind)]; }
+const char* toString(MeasurementGroup group) { return groupNames[static_cast<std::size_t>(group)]; }
+
+std::optional<MeasurementKind> measurementKindFromString(const std::string& text) {
+  return fromName<MeasurementKind>(kindNames, text);
+}
+std::optional<MeasurementGroup> measurementGroupFromString(const std::string& text) {
+  return fromName<MeasurementGroup>(groupNames, text);
+}
+
+} // namespace mensura

@@ -1,0 +1,1 @@
+target_sources(mensura_core PRIVATE)

@@ -1,0 +1,1 @@
+# CPack packaging lands with the packaging issue.

@@ -1,0 +1,9 @@
+# mensura_render: VTK scenes of a body (mesh, colour maps, measurement overlays), offscreen
+# snapshots and charts. No Qt: the GUI's viewport hosts these scenes, and the CLI renders them
+# offscreen for the evaluation's pictures.
+add_library(mensura_render STATIC
+  BodyScene.cpp
+)
+target_include_directories(mensura_render PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(mensura_render PUBLIC mensura_core ${VTK_LIBRARIES} PRIVATE mensura_warnings)
+vtk_module_autoinit(TARGETS mensura_render MODULES ${VTK_LIBRARIES})

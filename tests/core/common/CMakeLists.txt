@@ -1,0 +1,2 @@
+mensura_add_test(InputErrorTest SOURCES InputErrorTest.cpp)
+mensura_add_test(CancellationTest SOURCES CancellationTest.cpp)

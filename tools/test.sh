@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Builds Mensura and runs the whole test suite: the Release build (with assertions), then the
+# same suite under AddressSanitizer + UndefinedBehaviorSanitizer. Installs missing Debian
+# packages first. Run from anywhere, as root or with sudo.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+tools/install-deps.sh test
+jobs=$(nproc)
+
+for preset in release asan; do
+  echo "== $preset: configure, build, test"
+  cmake --preset "$preset"
+  cmake --build --preset "$preset" -j "$jobs"
+  ctest --preset "$preset" -j "$jobs"
+done
