@@ -11,10 +11,12 @@ struct Subcommand {
 };
 
 int runMeasure(int argc, char** argv);
+int runBench(int argc, char** argv);
 
 inline constexpr Subcommand subcommands[] = {
     {"measure", "measure a mesh with a training set's measurements, or one ad-hoc circumference",
      runMeasure},
+    {"bench", "time the core: loading, measuring, predicting (medians)", runBench},
 };
 
 } // namespace mensura::cli

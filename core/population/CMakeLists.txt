@@ -1,1 +1,1 @@
-target_sources(mensura_core PRIVATE)
+target_sources(mensura_core PRIVATE BodyMeasurements.cpp)

@@ -1,0 +1,38 @@
+// mensura-cli bench --suite NAME: the speed figures of the issues, as medians.
+// Each suite lives in its own Bench<Suite>.cpp and is listed here.
+
+#include "CommandLine.h"
+#include "Subcommands.h"
+
+#include <iostream>
+#include <string>
+
+namespace mensura::cli {
+
+namespace {
+struct Suite {
+  const char* name;
+  const char* summary;
+  int (*run)(int argc, char** argv);
+};
+
+constexpr Suite suites[] = {
+    {"none", "placeholder until the first suite lands", nullptr},
+};
+} // namespace
+
+int runBench(int argc, char** argv) {
+  std::string names;
+  for (const Suite& s : suites) names += std::string(names.empty() ? "" : "|") + s.name;
+  if (argc < 2 || std::string(argv[0]) != "--suite") {
+    std::cout << "Usage: mensura-cli bench --suite " << names
+              << " [suite options]   (mensura-cli bench --suite NAME --help)\nSuites:\n";
+    for (const Suite& s : suites) std::cout << "  " << s.name << ": " << s.summary << "\n";
+    return argc >= 1 && std::string(argv[0]) == "--help" ? 0 : 2;
+  }
+  for (const Suite& s : suites)
+    if (s.run && argv[1] == std::string(s.name)) return s.run(argc - 2, argv + 2);
+  throw UsageError("unknown suite '" + std::string(argv[1]) + "'; suites: " + names);
+}
+
+} // namespace mensura::cli
