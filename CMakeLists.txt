@@ -24,9 +24,11 @@ include(GNUInstallDirs)
 set(MENSURA_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/mensura")
 
 add_subdirectory(core)
+if(MENSURA_BUILD_GUI)
+  add_subdirectory(render) # also used by mensura-cli for offscreen pictures and charts
+endif()
 add_subdirectory(app/mensura-cli)
 if(MENSURA_BUILD_GUI)
-  add_subdirectory(render)
   add_subdirectory(ui)
   add_subdirectory(app/mensura)
 endif()
