@@ -15,6 +15,8 @@ struct Limits {
   std::size_t maxMeasurements = 1'000;
   std::size_t maxLandmarks = 10'000;
   std::size_t maxJsonDepth = 64;
+  std::size_t maxJsonBytes = std::size_t{256} << 20; // 256 MiB per JSON file (manifests, designs)
+  std::size_t maxBodyParts = 1'000;
 };
 
 // The limits used when a caller passes none.
