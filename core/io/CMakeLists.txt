@@ -1,2 +1,2 @@
 target_sources(mensura_core PRIVATE)
-target_sources(mensura_core PRIVATE Json.cpp CsvTable.cpp)
+target_sources(mensura_core PRIVATE Json.cpp CsvTable.cpp MeasurementSetFile.cpp)

@@ -1,2 +1,3 @@
 mensura_add_test(JsonTest SOURCES JsonTest.cpp)
 mensura_add_test(CsvTableTest SOURCES CsvTableTest.cpp)
+mensura_add_test(MeasurementSetFileTest SOURCES MeasurementSetFileTest.cpp)
