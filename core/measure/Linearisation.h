@@ -6,9 +6,14 @@
 #include "core/mesh/TriangleMesh.h"
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace mensura {
+
+// Sparse gradient of one measurement: d value / d V[vertex]; Measurer and the core/measure
+// functions return it sorted by vertex with one entry per vertex.
+using VertexGradient = std::vector<std::pair<int, Eigen::Vector3d>>;
 
 // (1 - t) * V[a] + t * V[b]; a vertex itself has a == b and t == 0.
 struct SurfacePoint {

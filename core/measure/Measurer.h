@@ -13,8 +13,7 @@
 
 namespace mensura {
 
-// Sparse gradient of one measurement: d value / d V[vertex].
-using VertexGradient = std::vector<std::pair<int, Eigen::Vector3d>>;
+// VertexGradient (sparse d value / d V[vertex]) is defined in Linearisation.h.
 
 class Measurer {
 public:

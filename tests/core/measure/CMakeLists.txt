@@ -1,0 +1,1 @@
+mensura_add_test(MeasurerTest SOURCES MeasurerTest.cpp)

@@ -1,0 +1,2 @@
+mensura_add_test(MeshTopologyTest SOURCES MeshTopologyTest.cpp)
+mensura_add_test(AnalyticShapesTest SOURCES AnalyticShapesTest.cpp)
