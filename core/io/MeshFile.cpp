@@ -1,0 +1,120 @@
+#include "core/io/MeshFile.h"
+
+#include "core/common/InputError.h"
+#include "core/io/AtomicFile.h"
+#include "core/io/FileBytes.h"
+#include "core/io/ObjFile.h"
+#include "core/io/OffFile.h"
+#include "core/io/PlyFile.h"
+#include "core/io/StlFile.h"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+namespace mensura {
+namespace {
+
+std::string lowerExtension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+MeshFormat requireFormat(const std::filesystem::path& path, bool forWriting) {
+  const std::optional<MeshFormat> format = meshFormatOf(path);
+  if (!format || (forWriting && (*format == MeshFormat::Off || *format == MeshFormat::Stl))) {
+    const std::string extension = path.extension().string();
+    throw InputError(path.string(),
+                     (extension.empty() ? std::string("no file extension")
+                                        : "unknown mesh extension '" + extension + "'") +
+                         (forWriting ? "; Mensura writes .obj and .ply"
+                                     : "; Mensura reads .obj, .ply, .off and .stl"));
+  }
+  return *format;
+}
+
+// A writer must not produce a file its own reader refuses.
+void checkWritable(const TriangleMesh& mesh, const MeshWriteOptions& options,
+                   const std::string& target) {
+  if (!mesh.vertices.allFinite())
+    throw InputError(target, "cannot write a mesh with NaN or infinite coordinates");
+  if (mesh.faceCount() > 0 &&
+      (mesh.faces.minCoeff() < 0 || mesh.faces.maxCoeff() >= mesh.vertexCount()))
+    throw InputError(target, "cannot write a mesh whose faces refer to missing vertices");
+  if (options.colors && options.colors->rows() != mesh.vertices.rows())
+    throw InputError(target, "cannot write " + std::to_string(options.colors->rows()) +
+                                 " colours for " + std::to_string(mesh.vertexCount()) +
+                                 " vertices");
+}
+
+void encode(std::ostream& out, const TriangleMesh& mesh, MeshFormat format,
+            const MeshWriteOptions& options) {
+  if (format == MeshFormat::Obj)
+    writeObj(out, mesh, options.colors);
+  else
+    writePly(out, mesh, options);
+}
+
+} // namespace
+
+std::optional<MeshFormat> meshFormatOf(const std::filesystem::path& path) {
+  const std::string extension = lowerExtension(path);
+  if (extension == ".obj") return MeshFormat::Obj;
+  if (extension == ".ply") return MeshFormat::Ply;
+  if (extension == ".off") return MeshFormat::Off;
+  if (extension == ".stl") return MeshFormat::Stl;
+  return std::nullopt;
+}
+
+MeshContents readMeshBuffer(std::string_view bytes, const std::string& source, MeshFormat format,
+                            const MeshReadOptions& options) {
+  if (bytes.size() > options.limits.maxFileBytes)
+    throw InputError(source, "too large: " + std::to_string(bytes.size()) + " bytes, limit " +
+                                 std::to_string(options.limits.maxFileBytes));
+  if (bytes.empty()) throw InputError(source, "empty file");
+  switch (format) {
+  case MeshFormat::Obj:
+    return readObj(bytes, source, options);
+  case MeshFormat::Ply:
+    return readPly(bytes, source, options);
+  case MeshFormat::Off:
+    return readOff(bytes, source, options);
+  case MeshFormat::Stl:
+    return readStl(bytes, source, options);
+  }
+  throw InputError(source, "unknown mesh format");
+}
+
+MeshContents readMeshContents(const std::filesystem::path& path, const MeshReadOptions& options) {
+  const MeshFormat format = requireFormat(path, false);
+  const std::string bytes = readFileBytes(path, options.limits.maxFileBytes);
+  return readMeshBuffer(bytes, path.string(), format, options);
+}
+
+TriangleMesh readMesh(const std::filesystem::path& path, const MeshReadOptions& options,
+                      MeshReadReport* report) {
+  MeshContents contents = readMeshContents(path, options);
+  if (report) *report = std::move(contents.report);
+  return std::move(contents.mesh);
+}
+
+void writeMesh(const std::filesystem::path& path, const TriangleMesh& mesh,
+               const MeshWriteOptions& options) {
+  const MeshFormat format = requireFormat(path, true);
+  checkWritable(mesh, options, path.string());
+  writeFileAtomically(path, [&](std::ostream& out) { encode(out, mesh, format, options); });
+}
+
+std::string encodeMesh(const TriangleMesh& mesh, MeshFormat format,
+                       const MeshWriteOptions& options) {
+  if (format != MeshFormat::Obj && format != MeshFormat::Ply)
+    throw InputError("mesh", "Mensura writes .obj and .ply only");
+  checkWritable(mesh, options, "mesh");
+  std::ostringstream out(std::ios::binary);
+  encode(out, mesh, format, options);
+  return std::move(out).str();
+}
+
+} // namespace mensura

@@ -1,0 +1,50 @@
+#pragma once
+// Mesh files by extension: .obj and .ply are read and written, .off and .stl read. The one entry
+// point for the rest of Mensura; the per-format files (ObjFile, PlyFile, OffFile, StlFile) hold
+// the parsers. Every read is validated (see MeshContents.h and MeshValidation.h) and every
+// write goes through AtomicFile.
+
+#include "core/io/MeshContents.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace mensura {
+
+enum class MeshFormat { Obj, Ply, Off, Stl };
+
+// The format of a path's extension (case-insensitive), or nullopt if it is none of ours.
+std::optional<MeshFormat> meshFormatOf(const std::filesystem::path& path);
+
+// Reads, triangulates and validates a mesh file.
+// path:    in, an .obj, .ply, .off or .stl file
+// options: in, limits and whether non-manifold edges are an error
+// Throws InputError naming the file, the line or element where known, and the reason.
+MeshContents readMeshContents(const std::filesystem::path& path,
+                              const MeshReadOptions& options = {});
+
+// The same from bytes in memory (tests, fuzzing, archives).
+// bytes:  in, the whole file; source: in, the name used in messages; format: in
+MeshContents readMeshBuffer(std::string_view bytes, const std::string& source, MeshFormat format,
+                            const MeshReadOptions& options = {});
+
+// Just the triangle mesh.
+// report: out, optional: what was triangulated, non-manifold edges, warnings
+TriangleMesh readMesh(const std::filesystem::path& path, const MeshReadOptions& options = {},
+                      MeshReadReport* report = nullptr);
+
+// Writes an .obj or .ply file atomically (a failure leaves any old file untouched).
+// path:    in, the target; its extension chooses the format
+// mesh:    in, checked first: finite coordinates, indices in range, colours one row per vertex
+// options: in, PLY encoding and precision, optional colours
+// Throws InputError naming the path for an unsupported extension, an invalid mesh or an OS error.
+void writeMesh(const std::filesystem::path& path, const TriangleMesh& mesh,
+               const MeshWriteOptions& options = {});
+
+// The bytes writeMesh would write (for tests and seeds). format: in, Obj or Ply.
+std::string encodeMesh(const TriangleMesh& mesh, MeshFormat format,
+                       const MeshWriteOptions& options = {});
+
+} // namespace mensura

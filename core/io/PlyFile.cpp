@@ -1,0 +1,723 @@
+#include "core/io/PlyFile.h"
+
+#include "core/common/InputError.h"
+#include "core/io/MeshBuilder.h"
+#include "core/io/TextScanner.h"
+
+#include <algorithm>
+#include <bit>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+namespace mensura {
+namespace {
+
+enum class Encoding { Ascii, LittleEndian, BigEndian };
+enum class Type { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+std::optional<Type> typeNamed(std::string_view name) {
+  static constexpr std::pair<std::string_view, Type> names[] = {
+      {"char", Type::Int8},      {"int8", Type::Int8},       {"uchar", Type::UInt8},
+      {"uint8", Type::UInt8},    {"short", Type::Int16},     {"int16", Type::Int16},
+      {"ushort", Type::UInt16},  {"uint16", Type::UInt16},   {"int", Type::Int32},
+      {"int32", Type::Int32},    {"uint", Type::UInt32},     {"uint32", Type::UInt32},
+      {"float", Type::Float32},  {"float32", Type::Float32}, {"double", Type::Float64},
+      {"float64", Type::Float64}};
+  for (const auto& [typeName, type] : names)
+    if (typeName == name) return type;
+  return std::nullopt;
+}
+
+std::size_t sizeOf(Type type) {
+  switch (type) {
+  case Type::Int8:
+  case Type::UInt8:
+    return 1;
+  case Type::Int16:
+  case Type::UInt16:
+    return 2;
+  case Type::Int32:
+  case Type::UInt32:
+  case Type::Float32:
+    return 4;
+  case Type::Float64:
+    return 8;
+  }
+  return 1;
+}
+
+bool isInteger(Type type) {
+  return type != Type::Float32 && type != Type::Float64;
+}
+
+struct Property {
+  std::string name;
+  Type type = Type::Float32; // of the value, or of the list items
+  bool isList = false;
+  Type countType = Type::UInt8;
+};
+
+struct Element {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<Property> properties;
+  long line = 0;
+
+  int find(std::string_view property) const {
+    for (std::size_t i = 0; i < properties.size(); ++i)
+      if (properties[i].name == property) return static_cast<int>(i);
+    return -1;
+  }
+  bool fixedSize() const {
+    return std::none_of(properties.begin(), properties.end(),
+                        [](const Property& p) { return p.isList; });
+  }
+  // The fewest bytes one instance can take: binary, or ASCII (one digit and a separator each).
+  std::size_t minimumBytes(Encoding encoding) const {
+    std::size_t bytes = 0;
+    for (const Property& p : properties)
+      bytes += encoding == Encoding::Ascii ? 2 : p.isList ? sizeOf(p.countType) : sizeOf(p.type);
+    return encoding == Encoding::Ascii && bytes > 0 ? bytes - 1 : bytes;
+  }
+};
+
+struct Header {
+  Encoding encoding = Encoding::Ascii;
+  std::vector<Element> elements;
+  std::size_t dataOffset = 0; // first byte after end_header's line
+  long dataLine = 0;          // line number of the first data line (ASCII)
+};
+
+// The header is text even in binary files, so its errors always carry a line number.
+class HeaderErrors {
+public:
+  explicit HeaderErrors(const std::string& source) : source_(source) {}
+  [[noreturn]] void fail(const std::string& reason, std::optional<long> line = {}) const {
+    throw InputError(source_, reason, line);
+  }
+
+private:
+  const std::string& source_;
+};
+
+Header parseHeader(std::string_view bytes, const HeaderErrors& builder) {
+  text::LineScanner lines(bytes);
+  std::string_view line;
+  if (!lines.next(line) || text::trim(line) != "ply")
+    builder.fail("not a PLY file: it does not start with 'ply'", 1L);
+  Header header;
+  bool haveFormat = false;
+  while (true) {
+    if (!lines.next(line))
+      builder.fail("truncated header: no 'end_header' line", lines.lineNumber());
+    const long lineNumber = lines.lineNumber();
+    std::string_view rest = line;
+    const std::string_view keyword = text::nextToken(rest);
+    if (keyword == "end_header") break;
+    if (keyword == "comment" || keyword == "obj_info" || keyword.empty()) continue;
+    if (keyword == "format") {
+      const std::string_view format = text::nextToken(rest);
+      if (format == "ascii")
+        header.encoding = Encoding::Ascii;
+      else if (format == "binary_little_endian")
+        header.encoding = Encoding::LittleEndian;
+      else if (format == "binary_big_endian")
+        header.encoding = Encoding::BigEndian;
+      else
+        builder.fail("unknown PLY format " + text::quoted(format), lineNumber);
+      haveFormat = true;
+    } else if (keyword == "element") {
+      Element element;
+      element.name = std::string(text::nextToken(rest));
+      element.line = lineNumber;
+      std::int64_t count = 0;
+      const std::string_view countText = text::nextToken(rest);
+      if (element.name.empty() || !text::parseNumber(countText, count) || count < 0) {
+        // A count too big for 64 bits is still a count: say so, not "malformed".
+        if (!countText.empty() && std::all_of(countText.begin(), countText.end(),
+                                              [](char c) { return c >= '0' && c <= '9'; }))
+          builder.fail("too large: element '" + element.name + "' announces " +
+                           std::string(countText) + " instances",
+                       lineNumber);
+        builder.fail("malformed element line, expected 'element NAME COUNT'", lineNumber);
+      }
+      element.count = static_cast<std::uint64_t>(count);
+      for (const Element& other : header.elements)
+        if (other.name == element.name)
+          builder.fail("element '" + element.name + "' is declared twice", lineNumber);
+      header.elements.push_back(std::move(element));
+    } else if (keyword == "property") {
+      if (header.elements.empty()) builder.fail("property before any element", lineNumber);
+      Property property;
+      std::string_view typeName = text::nextToken(rest);
+      if (typeName == "list") {
+        property.isList = true;
+        const auto countType = typeNamed(text::nextToken(rest));
+        if (!countType || !isInteger(*countType))
+          builder.fail("a list's length must have an integer type", lineNumber);
+        property.countType = *countType;
+        typeName = text::nextToken(rest);
+      }
+      const auto type = typeNamed(typeName);
+      if (!type) builder.fail("unknown property type " + text::quoted(typeName), lineNumber);
+      property.type = *type;
+      property.name = std::string(text::nextToken(rest));
+      if (property.name.empty()) builder.fail("property without a name", lineNumber);
+      header.elements.back().properties.push_back(std::move(property));
+    } else {
+      builder.fail("unknown header line starting with " + text::quoted(keyword), lineNumber);
+    }
+  }
+  if (!haveFormat) builder.fail("the header has no 'format' line");
+  header.dataOffset = lines.offset();
+  header.dataLine = lines.lineNumber() + 1;
+  return header;
+}
+
+// What the reader extracts from the vertex and face elements.
+struct Layout {
+  const Element* vertex = nullptr;
+  int x = -1, y = -1, z = -1;
+  std::array<int, 3> color{-1, -1, -1};
+  const Element* face = nullptr;
+  int indices = -1;
+};
+
+Layout findLayout(const Header& header, const HeaderErrors& builder) {
+  Layout layout;
+  for (const Element& element : header.elements) {
+    if (element.name == "vertex") {
+      layout.vertex = &element;
+      layout.x = element.find("x");
+      layout.y = element.find("y");
+      layout.z = element.find("z");
+      if (layout.x < 0 || layout.y < 0 || layout.z < 0)
+        builder.fail("the vertex element has no x, y and z properties", element.line);
+      for (const int p : {layout.x, layout.y, layout.z})
+        if (element.properties[static_cast<std::size_t>(p)].isList)
+          builder.fail("vertex coordinate '" +
+                           element.properties[static_cast<std::size_t>(p)].name + "' is a list",
+                       element.line);
+      const char* names[2][3] = {{"red", "green", "blue"},
+                                 {"diffuse_red", "diffuse_green", "diffuse_blue"}};
+      for (const auto& channelNames : names) {
+        std::array<int, 3> channels{};
+        for (int c = 0; c < 3; ++c)
+          channels[static_cast<std::size_t>(c)] = element.find(channelNames[c]);
+        const bool complete = std::all_of(channels.begin(), channels.end(), [&](int p) {
+          return p >= 0 && !element.properties[static_cast<std::size_t>(p)].isList;
+        });
+        if (complete && layout.color[0] < 0) layout.color = channels;
+      }
+    } else if (element.name == "face") {
+      layout.face = &element;
+      layout.indices = element.find("vertex_indices");
+      if (layout.indices < 0) layout.indices = element.find("vertex_index");
+      if (layout.indices < 0 ||
+          !element.properties[static_cast<std::size_t>(layout.indices)].isList)
+        builder.fail("the face element has no 'vertex_indices' list", element.line);
+      if (!isInteger(element.properties[static_cast<std::size_t>(layout.indices)].type))
+        builder.fail("face vertex indices must have an integer type", element.line);
+    }
+  }
+  if (!layout.vertex) builder.fail("no vertex element in the header");
+  if (!layout.face) builder.fail("no face element: a point cloud, not a surface mesh");
+  return layout;
+}
+
+std::uint8_t colorChannel(double value, Type type) {
+  if (!std::isfinite(value)) return 0;
+  const double scaled = isInteger(type) ? value : value * 255.0;
+  return static_cast<std::uint8_t>(std::lround(std::clamp(scaled, 0.0, 255.0)));
+}
+
+// ---- binary ---------------------------------------------------------------------------------
+
+template <class T> T load(const char* p, bool swap) {
+  if constexpr (sizeof(T) == 1) {
+    T value;
+    std::memcpy(&value, p, 1);
+    return value;
+  } else {
+    using Bits =
+        std::conditional_t<sizeof(T) == 2, std::uint16_t,
+                           std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>;
+    Bits bits;
+    std::memcpy(&bits, p, sizeof bits);
+    if (swap) {
+      if constexpr (sizeof(T) == 2) bits = __builtin_bswap16(bits);
+      if constexpr (sizeof(T) == 4) bits = __builtin_bswap32(bits);
+      if constexpr (sizeof(T) == 8) bits = __builtin_bswap64(bits);
+    }
+    return std::bit_cast<T>(bits);
+  }
+}
+
+double loadNumber(const char* p, Type type, bool swap) {
+  switch (type) {
+  case Type::Int8:
+    return load<std::int8_t>(p, swap);
+  case Type::UInt8:
+    return load<std::uint8_t>(p, swap);
+  case Type::Int16:
+    return load<std::int16_t>(p, swap);
+  case Type::UInt16:
+    return load<std::uint16_t>(p, swap);
+  case Type::Int32:
+    return load<std::int32_t>(p, swap);
+  case Type::UInt32:
+    return load<std::uint32_t>(p, swap);
+  case Type::Float32:
+    return load<float>(p, swap);
+  case Type::Float64:
+    return load<double>(p, swap);
+  }
+  return 0.0;
+}
+
+std::int64_t loadInteger(const char* p, Type type, bool swap) {
+  switch (type) {
+  case Type::Int8:
+    return load<std::int8_t>(p, swap);
+  case Type::UInt8:
+    return load<std::uint8_t>(p, swap);
+  case Type::Int16:
+    return load<std::int16_t>(p, swap);
+  case Type::UInt16:
+    return load<std::uint16_t>(p, swap);
+  case Type::Int32:
+    return load<std::int32_t>(p, swap);
+  case Type::UInt32:
+    return load<std::uint32_t>(p, swap);
+  default:
+    return 0; // float types are refused in the header
+  }
+}
+
+class BinaryReader {
+public:
+  BinaryReader(std::string_view data, bool swap, const MeshBuilder& builder)
+      : p_(data.data()), end_(data.data() + data.size()), swap_(swap), builder_(builder) {}
+
+  std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
+
+  void need(std::size_t bytes, const Element& element, std::uint64_t index) const {
+    if (remaining() < bytes)
+      builder_.fail("truncated: the file ends inside " + element.name + " " +
+                    std::to_string(index) + " of " + std::to_string(element.count));
+  }
+  const char* take(std::size_t bytes) {
+    const char* at = p_;
+    p_ += bytes;
+    return at;
+  }
+  double number(Type type) { return loadNumber(take(sizeOf(type)), type, swap_); }
+  std::int64_t integer(Type type) { return loadInteger(take(sizeOf(type)), type, swap_); }
+  bool swap() const { return swap_; }
+
+private:
+  const char* p_;
+  const char* end_;
+  bool swap_;
+  const MeshBuilder& builder_;
+};
+
+// Reads a list length, checking that its items fit in what is left of the file.
+std::uint64_t readListLength(BinaryReader& in, const Property& property, const Element& element,
+                             std::uint64_t index, const MeshBuilder& builder) {
+  in.need(sizeOf(property.countType), element, index);
+  const std::int64_t length = in.integer(property.countType);
+  if (length < 0)
+    builder.fail(element.name + " " + std::to_string(index) + " has a negative list length");
+  const auto items = static_cast<std::uint64_t>(length);
+  if (items > in.remaining() / sizeOf(property.type))
+    builder.fail("truncated: the file ends inside " + element.name + " " + std::to_string(index) +
+                 " of " + std::to_string(element.count));
+  return items;
+}
+
+void skipElementBinary(BinaryReader& in, const Element& element, const MeshBuilder& builder) {
+  if (element.fixedSize()) {
+    const std::size_t record = element.minimumBytes(Encoding::LittleEndian);
+    if (record > 0 && element.count > in.remaining() / record)
+      builder.fail("truncated: the file ends inside element '" + element.name + "'");
+    in.take(static_cast<std::size_t>(element.count) * record);
+    return;
+  }
+  for (std::uint64_t i = 0; i < element.count; ++i)
+    for (const Property& property : element.properties) {
+      if (property.isList) {
+        const std::uint64_t items = readListLength(in, property, element, i, builder);
+        in.take(static_cast<std::size_t>(items) * sizeOf(property.type));
+      } else {
+        in.need(sizeOf(property.type), element, i);
+        in.take(sizeOf(property.type));
+      }
+    }
+}
+
+void readVerticesBinary(BinaryReader& in, const Layout& layout, MeshBuilder& builder,
+                        VertexColors& colors) {
+  const Element& element = *layout.vertex;
+  const bool hasColor = layout.color[0] >= 0;
+  if (hasColor) colors.resize(static_cast<Eigen::Index>(element.count), 3);
+  if (!element.fixedSize()) {
+    // Rare: a list among the vertex properties, so each record is parsed in turn.
+    std::vector<double> values(element.properties.size());
+    for (std::uint64_t i = 0; i < element.count; ++i) {
+      for (std::size_t p = 0; p < element.properties.size(); ++p) {
+        const Property& property = element.properties[p];
+        if (property.isList) {
+          const std::uint64_t items = readListLength(in, property, element, i, builder);
+          in.take(static_cast<std::size_t>(items) * sizeOf(property.type));
+        } else {
+          in.need(sizeOf(property.type), element, i);
+          values[p] = in.number(property.type);
+        }
+      }
+      const auto at = [&](int p) { return values[static_cast<std::size_t>(p)]; };
+      builder.addVertex(at(layout.x), at(layout.y), at(layout.z), static_cast<long>(i));
+      if (hasColor)
+        for (int c = 0; c < 3; ++c) {
+          const int p = layout.color[static_cast<std::size_t>(c)];
+          colors(static_cast<Eigen::Index>(i), c) =
+              colorChannel(at(p), element.properties[static_cast<std::size_t>(p)].type);
+        }
+    }
+    return;
+  }
+  // Fixed-size records: read the wanted properties at their offsets.
+  std::vector<std::size_t> offsets;
+  std::size_t record = 0;
+  for (const Property& property : element.properties) {
+    offsets.push_back(record);
+    record += sizeOf(property.type);
+  }
+  if (element.count > in.remaining() / std::max<std::size_t>(record, 1))
+    builder.fail("truncated: the vertex element needs " + std::to_string(element.count) + " x " +
+                 std::to_string(record) + " bytes, but only " + std::to_string(in.remaining()) +
+                 " are left");
+  const auto typeOf = [&](int p) { return element.properties[static_cast<std::size_t>(p)].type; };
+  const auto offsetOf = [&](int p) { return offsets[static_cast<std::size_t>(p)]; };
+  const Type tx = typeOf(layout.x), ty = typeOf(layout.y), tz = typeOf(layout.z);
+  const std::size_t ox = offsetOf(layout.x), oy = offsetOf(layout.y), oz = offsetOf(layout.z);
+  const bool swap = in.swap();
+  for (std::uint64_t i = 0; i < element.count; ++i) {
+    const char* r = in.take(record);
+    builder.addVertex(loadNumber(r + ox, tx, swap), loadNumber(r + oy, ty, swap),
+                      loadNumber(r + oz, tz, swap), static_cast<long>(i));
+    if (hasColor)
+      for (int c = 0; c < 3; ++c) {
+        const int p = layout.color[static_cast<std::size_t>(c)];
+        colors(static_cast<Eigen::Index>(i), c) =
+            colorChannel(loadNumber(r + offsetOf(p), typeOf(p), swap), typeOf(p));
+      }
+  }
+}
+
+void readFacesBinary(BinaryReader& in, const Layout& layout, MeshBuilder& builder) {
+  const Element& element = *layout.face;
+  const std::uint64_t vertexCount = layout.vertex->count;
+  std::vector<int> corners;
+  for (std::uint64_t i = 0; i < element.count; ++i) {
+    for (std::size_t p = 0; p < element.properties.size(); ++p) {
+      const Property& property = element.properties[p];
+      if (!property.isList) {
+        in.need(sizeOf(property.type), element, i);
+        in.take(sizeOf(property.type));
+        continue;
+      }
+      const std::uint64_t items = readListLength(in, property, element, i, builder);
+      if (static_cast<int>(p) != layout.indices) {
+        in.take(static_cast<std::size_t>(items) * sizeOf(property.type));
+        continue;
+      }
+      corners.resize(static_cast<std::size_t>(items));
+      for (std::uint64_t k = 0; k < items; ++k) {
+        const std::int64_t index = in.integer(property.type);
+        if (index < 0 || static_cast<std::uint64_t>(index) >= vertexCount)
+          builder.fail("face " + std::to_string(i) + " refers to vertex " + std::to_string(index) +
+                       ", but there are only " + std::to_string(vertexCount) + " vertices");
+        corners[static_cast<std::size_t>(k)] = static_cast<int>(index);
+      }
+      builder.addPolygon(corners.data(), corners.size(), static_cast<long>(i));
+    }
+  }
+}
+
+// ---- ASCII ----------------------------------------------------------------------------------
+
+class AsciiReader {
+public:
+  AsciiReader(std::string_view data, long firstLine, const MeshBuilder& builder)
+      : data_(data), line_(firstLine), builder_(builder) {}
+
+  long line() const { return line_; }
+
+  std::string_view token(const Element& element, std::uint64_t index) {
+    while (position_ < data_.size()) {
+      const char c = data_[position_];
+      if (c == '\n')
+        ++line_;
+      else if (!text::isBlank(c))
+        break;
+      ++position_;
+    }
+    if (position_ >= data_.size())
+      builder_.fail("truncated: the file ends inside " + element.name + " " +
+                        std::to_string(index) + " of " + std::to_string(element.count),
+                    line_);
+    const std::size_t start = position_;
+    while (position_ < data_.size() && data_[position_] != '\n' && !text::isBlank(data_[position_]))
+      ++position_;
+    return data_.substr(start, position_ - start);
+  }
+  double number(const Element& element, std::uint64_t index) {
+    const std::string_view t = token(element, index);
+    double value = 0;
+    if (!text::parseNumber(t, value))
+      builder_.fail(element.name + " " + std::to_string(index) + ": expected a number, found " +
+                        text::quoted(t),
+                    line_);
+    return value;
+  }
+  std::int64_t integer(const Element& element, std::uint64_t index) {
+    const std::string_view t = token(element, index);
+    std::int64_t value = 0;
+    if (!text::parseNumber(t, value))
+      builder_.fail(element.name + " " + std::to_string(index) + ": expected an integer, found " +
+                        text::quoted(t),
+                    line_);
+    return value;
+  }
+  bool atEnd() {
+    while (position_ < data_.size() &&
+           (data_[position_] == '\n' || text::isBlank(data_[position_])))
+      ++position_;
+    return position_ >= data_.size();
+  }
+
+private:
+  std::string_view data_;
+  std::size_t position_ = 0;
+  long line_;
+  const MeshBuilder& builder_;
+};
+
+void readElementAscii(AsciiReader& in, const Element& element, const Layout& layout,
+                      MeshBuilder& builder, VertexColors& colors) {
+  const bool isVertex = &element == layout.vertex;
+  const bool isFace = &element == layout.face;
+  if (element.properties.empty()) return; // nothing to read, however many instances
+  if (isVertex && layout.color[0] >= 0) colors.resize(static_cast<Eigen::Index>(element.count), 3);
+  std::vector<double> values(element.properties.size());
+  std::vector<int> corners;
+  for (std::uint64_t i = 0; i < element.count; ++i) {
+    long faceLine = 0;
+    for (std::size_t p = 0; p < element.properties.size(); ++p) {
+      const Property& property = element.properties[p];
+      if (!property.isList) {
+        values[p] = in.number(element, i);
+        continue;
+      }
+      const std::int64_t items = in.integer(element, i);
+      if (items < 0)
+        builder.fail(element.name + " " + std::to_string(i) + " has a negative list length",
+                     in.line());
+      const bool wanted = isFace && static_cast<int>(p) == layout.indices;
+      if (wanted) {
+        faceLine = in.line();
+        corners.clear();
+      }
+      for (std::int64_t k = 0; k < items; ++k) {
+        const std::int64_t value = in.integer(element, i);
+        if (!wanted) continue;
+        if (value < 0 || static_cast<std::uint64_t>(value) >= layout.vertex->count)
+          builder.fail("face refers to vertex " + std::to_string(value) + ", but there are only " +
+                           std::to_string(layout.vertex->count) + " vertices",
+                       in.line());
+        corners.push_back(static_cast<int>(value));
+      }
+    }
+    if (isVertex) {
+      const auto at = [&](int p) { return values[static_cast<std::size_t>(p)]; };
+      builder.addVertex(at(layout.x), at(layout.y), at(layout.z), in.line());
+      if (layout.color[0] >= 0)
+        for (int c = 0; c < 3; ++c) {
+          const int p = layout.color[static_cast<std::size_t>(c)];
+          colors(static_cast<Eigen::Index>(i), c) =
+              colorChannel(at(p), element.properties[static_cast<std::size_t>(p)].type);
+        }
+    } else if (isFace) {
+      builder.addPolygon(corners.data(), corners.size(), faceLine);
+    }
+  }
+}
+
+// ---- writing --------------------------------------------------------------------------------
+
+template <class T> void store(std::string& out, std::size_t& at, T value, bool swap) {
+  auto bits = std::bit_cast<
+      std::conditional_t<sizeof(T) == 1, std::uint8_t,
+                         std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>>(value);
+  if (swap) {
+    if constexpr (sizeof(T) == 4) bits = __builtin_bswap32(bits);
+    if constexpr (sizeof(T) == 8) bits = __builtin_bswap64(bits);
+  }
+  std::memcpy(out.data() + at, &bits, sizeof bits);
+  at += sizeof bits;
+}
+
+void appendNumber(std::string& out, double value, bool single) {
+  char buffer[32];
+  const auto result = single
+                          ? std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(value))
+                          : std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+void appendInteger(std::string& out, long value) {
+  char buffer[24];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+} // namespace
+
+MeshContents readPly(std::string_view bytes, const std::string& source,
+                     const MeshReadOptions& options) {
+  const HeaderErrors headerErrors(source);
+  if (bytes.empty()) headerErrors.fail("empty file");
+  const Header header = parseHeader(bytes, headerErrors);
+  const Layout layout = findLayout(header, headerErrors);
+  const bool ascii = header.encoding == Encoding::Ascii;
+  MeshBuilder builder(source, options, ascii);
+
+  // Refuse absurd sizes and obviously truncated files before allocating anything.
+  const std::string_view data = bytes.substr(header.dataOffset);
+  const std::uint64_t maxVertices = std::min<std::uint64_t>(options.limits.maxVertices, INT_MAX);
+  const std::uint64_t maxFaces = std::min<std::uint64_t>(options.limits.maxFaces, INT_MAX);
+  if (layout.vertex->count > maxVertices)
+    headerErrors.fail("too large: " + std::to_string(layout.vertex->count) + " vertices, limit " +
+                          std::to_string(maxVertices),
+                      layout.vertex->line);
+  if (layout.face->count > maxFaces)
+    headerErrors.fail("too large: " + std::to_string(layout.face->count) + " faces, limit " +
+                          std::to_string(maxFaces),
+                      layout.face->line);
+  std::uint64_t minimumBytes = 0;
+  for (const Element& element : header.elements) {
+    const std::size_t record = element.minimumBytes(header.encoding);
+    if (record > 0 && element.count > (data.size() + 1) / record)
+      headerErrors.fail("truncated: element '" + element.name + "' announces " +
+                            std::to_string(element.count) + " instances, but the file has only " +
+                            std::to_string(data.size()) + " bytes of data",
+                        element.line);
+    minimumBytes += element.count * record;
+    if (minimumBytes > data.size() + 1)
+      headerErrors.fail("truncated: the header announces more data than the file holds (" +
+                        std::to_string(data.size()) + " bytes)");
+  }
+  builder.reserve(static_cast<std::size_t>(layout.vertex->count),
+                  static_cast<std::size_t>(layout.face->count));
+
+  VertexColors colors;
+  if (ascii) {
+    AsciiReader in(data, header.dataLine, builder);
+    for (const Element& element : header.elements)
+      readElementAscii(in, element, layout, builder, colors);
+    MeshContents contents = builder.finish(std::move(colors));
+    if (!in.atEnd()) contents.report.warnings.push_back("ignored data after the last element");
+    return contents;
+  }
+  const bool swap =
+      (header.encoding == Encoding::BigEndian) != (std::endian::native == std::endian::big);
+  BinaryReader in(data, swap, builder);
+  for (const Element& element : header.elements) {
+    if (&element == layout.vertex)
+      readVerticesBinary(in, layout, builder, colors);
+    else if (&element == layout.face)
+      readFacesBinary(in, layout, builder);
+    else
+      skipElementBinary(in, element, builder);
+  }
+  const std::size_t trailing = in.remaining();
+  MeshContents contents = builder.finish(std::move(colors));
+  if (trailing > 0)
+    contents.report.warnings.push_back("ignored " + std::to_string(trailing) +
+                                       " bytes after the last element");
+  return contents;
+}
+
+void writePly(std::ostream& out, const TriangleMesh& mesh, const MeshWriteOptions& options) {
+  const VertexColors* colors = options.colors;
+  const bool single = options.singlePrecision;
+  const char* scalar = single ? "float" : "double";
+  std::string header = "ply\nformat ";
+  header += !options.binary     ? "ascii"
+            : options.bigEndian ? "binary_big_endian"
+                                : "binary_little_endian";
+  header += " 1.0\ncomment written by Mensura " MENSURA_VERSION "\n";
+  header += "element vertex " + std::to_string(mesh.vertexCount()) + "\n";
+  for (const char* axis : {"x", "y", "z"})
+    header += std::string("property ") + scalar + " " + axis + "\n";
+  if (colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  header += "element face " + std::to_string(mesh.faceCount()) + "\n";
+  header += "property list uchar int vertex_indices\nend_header\n";
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+
+  const auto n = static_cast<std::size_t>(mesh.vertexCount());
+  const auto f = static_cast<std::size_t>(mesh.faceCount());
+  std::string body;
+  if (options.binary) {
+    const bool swap = options.bigEndian != (std::endian::native == std::endian::big);
+    const std::size_t vertexBytes = 3 * (single ? 4 : 8) + (colors ? 3 : 0);
+    body.resize(n * vertexBytes + f * 13);
+    std::size_t at = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      for (int k = 0; k < 3; ++k) {
+        const double value = mesh.vertices(static_cast<Eigen::Index>(v), k);
+        if (single)
+          store(body, at, static_cast<float>(value), swap);
+        else
+          store(body, at, value, swap);
+      }
+      if (colors)
+        for (int k = 0; k < 3; ++k)
+          store(body, at, (*colors)(static_cast<Eigen::Index>(v), k), false);
+    }
+    for (std::size_t t = 0; t < f; ++t) {
+      store(body, at, std::uint8_t{3}, false);
+      for (int k = 0; k < 3; ++k)
+        store(body, at, mesh.faces(static_cast<Eigen::Index>(t), k), swap);
+    }
+  } else {
+    body.reserve(n * (single ? 40 : 64) + f * 24);
+    for (std::size_t v = 0; v < n; ++v) {
+      for (int k = 0; k < 3; ++k) {
+        if (k > 0) body += ' ';
+        appendNumber(body, mesh.vertices(static_cast<Eigen::Index>(v), k), single);
+      }
+      if (colors)
+        for (int k = 0; k < 3; ++k) {
+          body += ' ';
+          appendInteger(body, (*colors)(static_cast<Eigen::Index>(v), k));
+        }
+      body += '\n';
+    }
+    for (std::size_t t = 0; t < f; ++t) {
+      body += '3';
+      for (int k = 0; k < 3; ++k) {
+        body += ' ';
+        appendInteger(body, mesh.faces(static_cast<Eigen::Index>(t), k));
+      }
+      body += '\n';
+    }
+  }
+  out.write(body.data(), static_cast<std::streamsize>(body.size()));
+}
+
+} // namespace mensura

@@ -1,0 +1,209 @@
+#include "core/io/StlFile.h"
+
+#include "core/io/MeshBuilder.h"
+#include "core/io/TextScanner.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <vector>
+
+namespace mensura {
+namespace {
+
+constexpr std::size_t binaryHeaderBytes = 84;   // 80-byte comment + uint32 triangle count
+constexpr std::size_t binaryTriangleBytes = 50; // normal, 3 corners, uint16 attribute
+
+// The triangle soup as read: 9 coordinates and a place (line or triangle index) per triangle.
+struct Soup {
+  std::vector<double> corners;
+  std::vector<long> places;
+};
+
+bool equalsIgnoringCase(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+// ASCII if it starts with "solid" and has "facet" soon after; many binary files also start with
+// "solid" in their free-form header, but their size then matches the triangle count.
+bool looksAscii(std::string_view bytes) {
+  std::string_view rest = bytes;
+  if (!equalsIgnoringCase(text::nextToken(rest), "solid")) return false;
+  if (bytes.size() >= binaryHeaderBytes) {
+    std::uint32_t count = 0;
+    std::memcpy(&count, bytes.data() + 80, 4);
+    if constexpr (std::endian::native == std::endian::big) count = __builtin_bswap32(count);
+    if (binaryHeaderBytes + binaryTriangleBytes * std::uint64_t{count} == bytes.size())
+      return false;
+  }
+  std::string start(bytes.substr(0, 4096));
+  std::transform(start.begin(), start.end(), start.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return start.find("facet") != std::string::npos || bytes.find('\0') == std::string_view::npos;
+}
+
+void readBinary(std::string_view bytes, MeshBuilder& builder, Soup& soup) {
+  if (bytes.size() < binaryHeaderBytes)
+    builder.fail("not an STL file: too short for binary STL (" + std::to_string(bytes.size()) +
+                 " bytes) and no 'solid' keyword");
+  std::uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  if constexpr (std::endian::native == std::endian::big) count = __builtin_bswap32(count);
+  builder.checkCounts(0, count);
+  const std::uint64_t needed = binaryHeaderBytes + binaryTriangleBytes * std::uint64_t{count};
+  if (bytes.size() < needed)
+    builder.fail("truncated: the header announces " + std::to_string(count) + " triangles (" +
+                 std::to_string(needed) + " bytes), but the file has " +
+                 std::to_string(bytes.size()) + " bytes");
+  soup.corners.resize(9 * std::size_t{count});
+  soup.places.resize(count);
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const char* record = bytes.data() + binaryHeaderBytes + binaryTriangleBytes * t;
+    for (int k = 0; k < 9; ++k) {
+      std::uint32_t bits = 0;
+      std::memcpy(&bits, record + 12 + 4 * k, 4); // after the facet normal
+      if constexpr (std::endian::native == std::endian::big) bits = __builtin_bswap32(bits);
+      soup.corners[9 * std::size_t{t} + static_cast<std::size_t>(k)] = std::bit_cast<float>(bits);
+    }
+    soup.places[t] = static_cast<long>(t);
+  }
+}
+
+void readAscii(std::string_view text, MeshBuilder& builder, Soup& soup,
+               std::vector<std::string>& warnings) {
+  text::LineScanner lines(text);
+  std::string_view line;
+  enum class State { Outside, InSolid, InFacet, InLoop } state = State::Outside;
+  int cornersInLoop = 0;
+  long facetLine = 0;
+  while (lines.next(line)) {
+    const long number = lines.lineNumber();
+    std::string_view rest = line;
+    const std::string_view keyword = text::nextToken(rest);
+    if (keyword.empty()) continue;
+    const auto expect = [&](State wanted, const char* what) {
+      if (state != wanted) builder.fail("unexpected " + text::quoted(keyword) + " " + what, number);
+    };
+    if (equalsIgnoringCase(keyword, "solid")) {
+      expect(State::Outside, "inside a solid");
+      state = State::InSolid;
+    } else if (equalsIgnoringCase(keyword, "facet")) {
+      expect(State::InSolid, "outside a solid or inside a facet");
+      state = State::InFacet;
+      facetLine = number;
+      if (soup.places.size() >= builder.options().limits.maxFaces)
+        builder.checkCounts(0, soup.places.size() + 1);
+    } else if (equalsIgnoringCase(keyword, "outer")) {
+      expect(State::InFacet, "outside a facet");
+      state = State::InLoop;
+      cornersInLoop = 0;
+    } else if (equalsIgnoringCase(keyword, "vertex")) {
+      expect(State::InLoop, "outside an 'outer loop'");
+      if (++cornersInLoop > 3) builder.fail("facet has more than three vertices", number);
+      for (const char* axis : {"x", "y", "z"}) {
+        const std::string_view token = text::nextToken(rest);
+        double value = 0;
+        if (!text::parseNumber(token, value))
+          builder.fail(std::string("vertex: expected the ") + axis + " coordinate, found " +
+                           text::quoted(token),
+                       number);
+        soup.corners.push_back(value);
+      }
+    } else if (equalsIgnoringCase(keyword, "endloop")) {
+      expect(State::InLoop, "outside an 'outer loop'");
+      if (cornersInLoop != 3)
+        builder.fail("facet has " + std::to_string(cornersInLoop) +
+                         " vertices; a face needs exactly three in STL",
+                     number);
+      state = State::InFacet;
+    } else if (equalsIgnoringCase(keyword, "endfacet")) {
+      expect(State::InFacet, "outside a facet or before 'endloop'");
+      soup.places.push_back(facetLine);
+      state = State::InSolid;
+    } else if (equalsIgnoringCase(keyword, "endsolid")) {
+      expect(State::InSolid, "outside a solid or inside a facet");
+      state = State::Outside;
+    } else {
+      builder.fail("unknown STL keyword " + text::quoted(keyword), number);
+    }
+  }
+  if (state == State::InFacet || state == State::InLoop)
+    builder.fail("truncated: the file ends inside the facet started here", facetLine);
+  if (state == State::InSolid) warnings.push_back("the file ends without 'endsolid'");
+}
+
+// Welds corners with exactly equal coordinates (-0 equals +0) and feeds the builder.
+void weld(const Soup& soup, bool ascii, MeshBuilder& builder) {
+  const std::size_t cornerCount = soup.corners.size() / 3;
+  const auto key = [&](std::size_t c) {
+    return std::array<double, 3>{soup.corners[3 * c] + 0.0, soup.corners[3 * c + 1] + 0.0,
+                                 soup.corners[3 * c + 2] + 0.0};
+  };
+  for (std::size_t c = 0; c < cornerCount; ++c)
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(soup.corners[3 * c + static_cast<std::size_t>(k)]))
+        builder.fail(ascii ? std::string("facet has a NaN or infinite coordinate")
+                           : "triangle " + std::to_string(c / 3) +
+                                 " has a NaN or infinite coordinate",
+                     soup.places[c / 3]);
+
+  std::vector<std::uint32_t> order(cornerCount);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const auto ka = key(a), kb = key(b);
+    return ka != kb ? ka < kb : a < b;
+  });
+  // Each corner's representative is the first corner with the same position.
+  std::vector<std::uint32_t> representative(cornerCount);
+  for (std::size_t i = 0; i < cornerCount;) {
+    std::size_t j = i + 1;
+    while (j < cornerCount && key(order[j]) == key(order[i]))
+      ++j;
+    for (std::size_t r = i; r < j; ++r)
+      representative[order[r]] = order[i];
+    i = j;
+  }
+  std::vector<int> vertexOf(cornerCount, -1);
+  int vertices = 0;
+  for (std::size_t c = 0; c < cornerCount; ++c) {
+    if (representative[c] == c) {
+      vertexOf[c] = vertices++;
+      builder.addVertex(soup.corners[3 * c], soup.corners[3 * c + 1], soup.corners[3 * c + 2],
+                        soup.places[c / 3]);
+    } else {
+      vertexOf[c] = vertexOf[representative[c]];
+    }
+  }
+  for (std::size_t t = 0; t < cornerCount / 3; ++t)
+    builder.addPolygon(&vertexOf[3 * t], 3, soup.places[t]);
+}
+
+} // namespace
+
+MeshContents readStl(std::string_view bytes, const std::string& source,
+                     const MeshReadOptions& options) {
+  const bool ascii = looksAscii(bytes);
+  MeshBuilder builder(source, options, ascii);
+  if (bytes.empty()) builder.fail("empty file");
+  Soup soup;
+  std::vector<std::string> warnings;
+  if (ascii)
+    readAscii(bytes, builder, soup, warnings);
+  else
+    readBinary(bytes, builder, soup);
+  if (soup.places.empty()) builder.fail("no facets: an empty STL file");
+  builder.reserve(0, soup.places.size());
+  weld(soup, ascii, builder);
+  MeshContents contents = builder.finish();
+  contents.report.warnings.insert(contents.report.warnings.end(), warnings.begin(), warnings.end());
+  return contents;
+}
+
+} // namespace mensura
