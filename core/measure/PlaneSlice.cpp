@@ -69,18 +69,27 @@ std::vector<SliceChain> slicePlane(const SliceDomain& domain, const Vertices& ve
   std::vector<double> distance(domain.vertices_.size());
   for (std::size_t i = 0; i < distance.size(); ++i)
     distance[i] = plane.signedDistance(vertices.row(domain.vertices_[i]).transpose());
-  const auto above = [&](int local) { return distance[static_cast<std::size_t>(local)] >= 0.0; };
 
   std::vector<int> pointOfEdge(domain.edges_.size(), -1);
   std::vector<SurfacePoint> cuts;
-  for (std::size_t e = 0; e < domain.edges_.size(); ++e) {
-    const auto& edge = domain.edges_[e];
-    if (above(edge.localA) == above(edge.localB)) continue;
-    const double da = distance[static_cast<std::size_t>(edge.localA)];
-    const double db = distance[static_cast<std::size_t>(edge.localB)];
-    pointOfEdge[e] = static_cast<int>(cuts.size());
-    cuts.push_back({edge.a, edge.b, std::clamp(da / (da - db), 0.0, 1.0)});
-  }
+  const auto cut = [&](bool zeroIsAbove) {
+    const auto above = [&](int local) {
+      const double d = distance[static_cast<std::size_t>(local)];
+      return zeroIsAbove ? d >= 0.0 : d > 0.0;
+    };
+    for (std::size_t e = 0; e < domain.edges_.size(); ++e) {
+      const auto& edge = domain.edges_[e];
+      if (above(edge.localA) == above(edge.localB)) continue;
+      const double da = distance[static_cast<std::size_t>(edge.localA)];
+      const double db = distance[static_cast<std::size_t>(edge.localB)];
+      pointOfEdge[e] = static_cast<int>(cuts.size());
+      cuts.push_back({edge.a, edge.b, std::clamp(da / (da - db), 0.0, 1.0)});
+    }
+  };
+  cut(true);
+  // Nothing strictly below: the plane runs along the bottom of the faces (a part cut off at
+  // exactly this ring); counting zero as below then finds that loop.
+  if (cuts.empty()) cut(false);
   std::vector<SliceChain> chains;
   if (cuts.empty()) return chains;
 

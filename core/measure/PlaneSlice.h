@@ -6,7 +6,9 @@
 // exactly on the plane is never "on" it; an edge is crossed when its ends are on different
 // sides, and every face is then crossed on exactly 0 or 2 edges. Chains thus neither break nor
 // double where the plane passes exactly through vertices (a cylinder cut at a ring): such a vertex
-// shows up as a point with t = 0 or 1 on each crossed edge around it.
+// shows up as a point with t = 0 or 1 on each crossed edge around it. Only when that finds no
+// crossing at all (the plane runs exactly along the bottom of the faces, e.g. the lower boundary
+// ring of a body part) does zero count as below instead.
 
 #include "core/measure/Linearisation.h"
 #include "core/mesh/MeshTopology.h"

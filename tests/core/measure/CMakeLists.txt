@@ -1,1 +1,7 @@
 mensura_add_test(MeasurerTest SOURCES MeasurerTest.cpp)
+mensura_add_test(GeodesicTest SOURCES GeodesicTest.cpp)
+mensura_add_test(PlaneSliceTest SOURCES PlaneSliceTest.cpp)
+mensura_add_test(ConvexHull2DTest SOURCES ConvexHull2DTest.cpp)
+mensura_add_test(CircumferenceTest SOURCES CircumferenceTest.cpp)
+mensura_add_test(HeightTest SOURCES HeightTest.cpp)
+mensura_add_test(SegmentGradientTest SOURCES SegmentGradientTest.cpp)

@@ -1,0 +1,193 @@
+#include "core/measure/Circumference.h"
+
+#include "MeasureTestSupport.h"
+#include "core/mesh/AnalyticShapes.h"
+#include "core/mesh/MeshTopology.h"
+
+#include <Eigen/Geometry>
+#include <QtTest>
+
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+using namespace mensura;
+
+namespace {
+double polygon(int n, double r) {
+  return 2 * n * r * std::sin(std::numbers::pi / n);
+}
+
+struct Sliceable {
+  TriangleMesh mesh;
+  MeshTopology topology;
+  SliceDomain domain;
+  explicit Sliceable(TriangleMesh m)
+      : mesh(std::move(m)), topology(mesh.faces), domain(topology, everyFace(mesh)) {}
+  static std::vector<int> everyFace(const TriangleMesh& m) {
+    std::vector<int> f(std::size_t(m.faceCount()));
+    std::iota(f.begin(), f.end(), 0);
+    return f;
+  }
+  CircumferenceHull at(const VertexPlane& p, const Vertices& v) const {
+    return circumferenceHull(domain, v, p.on(v), v.row(p.point).transpose());
+  }
+};
+} // namespace
+
+class CircumferenceTest : public QObject {
+  Q_OBJECT
+private slots:
+  void cylinderGivesThePolygonPerimeter() {
+    const int n = 20;
+    const Sliceable c(cappedCylinder(80, 300, n, 4)); // rings at 0, 100, 200, 300
+    // Through a vertex of ring 1 (the plane exactly through a ring) and between rings.
+    const CircumferenceHull ring = c.at({1 * n + 3, Eigen::Vector3d::UnitY(), {}}, c.mesh.vertices);
+    QVERIFY(std::abs(ring.perimeter - polygon(n, 80)) < 1e-9);
+    QCOMPARE(ring.corners.size(), std::size_t(n));
+    QVERIFY(ring.closedChain);
+    const AdHocCircumference between =
+        measureCircumference(c.mesh, {0, 150, 0}, Eigen::Vector3d::UnitY());
+    QVERIFY(std::abs(between.perimeter - polygon(n, 80)) < 1e-9);
+    QCOMPARE(between.chainCount, 1);
+    QVERIFY(between.closedChain);
+  }
+
+  void cylinderTendsTo2PiR() {
+    const double r = 100, exact = 2 * std::numbers::pi * r;
+    double previousError = exact;
+    for (const int n : {8, 32, 128, 512}) {
+      const TriangleMesh c = cappedCylinder(r, 50, n, 2);
+      const double p = measureCircumference(c, {0, 25, 0}, Eigen::Vector3d::UnitY()).perimeter;
+      QVERIFY(std::abs(p - polygon(n, r)) < 1e-9 * exact);
+      const double error = exact - p;                   // an inscribed polygon is shorter
+      QVERIFY(error > 0 && error < previousError / 10); // quadratic in 1 / n
+      previousError = error;
+    }
+    QVERIFY(previousError < 1e-4 * exact);
+  }
+
+  void concaveSliceGivesItsHullNotItsOutline() {
+    const int points = 5;
+    const double inner = 20, outer = 50;
+    const TriangleMesh star = starPrism(points, inner, outer, 60, 4);
+    const AdHocCircumference c = measureCircumference(star, {0, 30, 0}, Eigen::Vector3d::UnitY());
+    QVERIFY(std::abs(c.perimeter - polygon(points, outer)) < 1e-9);
+    QCOMPARE(c.corners.size(), std::size_t(points)); // only the tips
+    // The chain itself runs along the star's outline, which is much longer.
+    const MeshTopology t(star.faces);
+    const auto chains = slicePlane(SliceDomain(t, Sliceable::everyFace(star)), star.vertices,
+                                   {{0, 30, 0}, Eigen::Vector3d::UnitY()});
+    QCOMPARE(chains.size(), std::size_t(1));
+    double outline = 0;
+    const auto& pts = chains[0].points;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      outline +=
+          (pts[(i + 1) % pts.size()].position(star.vertices) - pts[i].position(star.vertices))
+              .norm();
+    const double side = std::sqrt(outer * outer + inner * inner -
+                                  2 * outer * inner * std::cos(std::numbers::pi / points));
+    QVERIFY(std::abs(outline - 2 * points * side) < 1e-9);
+    QVERIFY(outline > c.perimeter * 1.2);
+  }
+
+  void hullPointWeightsReproduceThePoints() {
+    const TriangleMesh body = bodySizedTestMesh(3000);
+    const Vertices v = test::perturbed(body.vertices, 3.0);
+    const Sliceable s(body);
+    const int segments = bodySizedTestMeshSegments(3000);
+    const VertexPlane plane{20 * segments + 4, Eigen::Vector3d(0.1, 1, -0.2), {}};
+    const CircumferenceHull hull = s.at(plane, v);
+    QVERIFY(hull.corners.size() >= 8);
+    const Plane cut = plane.on(v);
+    std::vector<Eigen::Vector3d> xs;
+    for (const SurfacePoint& q : hull.corners) {
+      QVERIFY(q.a != q.b);
+      QVERIFY(s.topology.findEdge(q.a, q.b) >= 0);
+      QVERIFY(q.t >= 0 && q.t <= 1);
+      const Eigen::Vector3d x = (1 - q.t) * v.row(q.a).transpose() + q.t * v.row(q.b).transpose();
+      QVERIFY(std::abs(cut.signedDistance(x)) < 1e-9); // the weights land on the plane
+      xs.push_back(x);
+    }
+    // The reproduced points form a convex polygon, counter-clockwise about the normal, with
+    // every point of the chosen chain inside, and its perimeter is the reported one.
+    const Eigen::Vector3d n = cut.normal.normalized();
+    double perimeter = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const Eigen::Vector3d a = xs[i], b = xs[(i + 1) % xs.size()], c = xs[(i + 2) % xs.size()];
+      perimeter += (b - a).norm();
+      QVERIFY((b - a).cross(c - b).dot(n) > 0);
+    }
+    QVERIFY(std::abs(perimeter - hull.perimeter) < 1e-9 * perimeter);
+    const auto chains = slicePlane(s.domain, v, cut);
+    for (const SliceChain& chain : chains)
+      for (const SurfacePoint& p : chain.points)
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+          const Eigen::Vector3d a = xs[i], b = xs[(i + 1) % xs.size()];
+          QVERIFY((b - a).cross(p.position(v) - a).dot(n) >= -1e-9);
+        }
+  }
+
+  void chainThroughThePointIsChosenOfTwoLegs() {
+    const int n = 24;
+    const TriangleMesh thin = cappedCylinder(80, 600, n, 7), thick = cappedCylinder(120, 600, n, 7);
+    const Sliceable legs(merged(translated(thin, {-150, 0, 0}), translated(thick, {150, 0, 0})));
+    const int onThin = 3 * n + 5, onThick = thin.vertexCount() + 3 * n + 5;
+    for (const int p : {onThin, onThick}) {
+      const CircumferenceHull h = legs.at({p, Eigen::Vector3d::UnitY(), {}}, legs.mesh.vertices);
+      QCOMPARE(h.chainCount, 2);
+      QVERIFY(std::abs(h.perimeter - polygon(n, p == onThin ? 80 : 120)) < 1e-9);
+    }
+    // A point on neither leg: the nearest chain. (0, y, 0) is 30 mm from the thick leg, 70 mm
+    // from the thin one; just outside the thin leg is nearest the thin one.
+    const double y = 250;
+    QVERIFY(
+        std::abs(measureCircumference(legs.mesh, {0, y, 0}, Eigen::Vector3d::UnitY()).perimeter -
+                 polygon(n, 120)) < 1e-9);
+    QVERIFY(
+        std::abs(
+            measureCircumference(legs.mesh, {-150 - 95, y, 0}, Eigen::Vector3d::UnitY()).perimeter -
+            polygon(n, 80)) < 1e-9);
+  }
+
+  void gradientMatchesFiniteDifferencesOnAnIrregularMesh() {
+    const TriangleMesh body = bodySizedTestMesh(3000);
+    const Vertices v = test::perturbed(body.vertices, 3.0, 21);
+    const Sliceable s(body);
+    const int segments = bodySizedTestMeshSegments(3000),
+              rings = (body.vertexCount() - 2) / segments;
+    const int p = rings / 2 * segments + 7;
+    const std::array<int, 2> axis{5 * segments + 1, (rings - 6) * segments + segments / 2};
+    for (const VertexPlane& plane : {VertexPlane{p, Eigen::Vector3d::UnitY(), {}},
+                                     VertexPlane{p, Eigen::Vector3d(0.3, 1, -0.25), {}},
+                                     VertexPlane{p, Eigen::Vector3d::UnitY(), axis}}) {
+      const auto value = [&](const Vertices& x) { return s.at(plane, x).perimeter; };
+      std::vector<int> landmarks{plane.point};
+      if (plane.normalAxis) landmarks.insert(landmarks.end(), axis.begin(), axis.end());
+      test::compareWithFiniteDifferences(value, circumferenceGradient(s.at(plane, v), v, plane), v,
+                                         s.topology, landmarks);
+      if (QTest::currentTestFailed()) return;
+    }
+  }
+
+  void openChainHullIsTwiceItsLength() {
+    const TriangleMesh g = flatGrid(6, 4, 1.0);
+    const AdHocCircumference c = measureCircumference(g, {2.5, 1, 0}, Eigen::Vector3d::UnitX());
+    QVERIFY(!c.closedChain);
+    QCOMPARE(c.corners.size(), std::size_t(2));
+    QVERIFY(std::abs(c.perimeter - 8) < 1e-12);
+  }
+
+  void badOneOffInputIsRefused() {
+    const TriangleMesh c = cappedCylinder(80, 300, 12, 4);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             measureCircumference(c, {0, 100, 0}, Eigen::Vector3d::Zero()));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, measureCircumference(c, {0, std::nan(""), 0},
+                                                                         Eigen::Vector3d::UnitY()));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             measureCircumference(c, {0, 500, 0}, Eigen::Vector3d::UnitY()));
+  }
+};
+
+QTEST_APPLESS_MAIN(CircumferenceTest)
+#include "CircumferenceTest.moc"
