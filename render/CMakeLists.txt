@@ -3,6 +3,12 @@
 # offscreen for the evaluation's pictures.
 add_library(mensura_render STATIC
   BodyScene.cpp
+  CameraViews.cpp
+  ColorMaps.cpp
+  MeasurementOverlay.cpp
+  Snapshot.cpp
+  SurfaceDifference.cpp
+  Unit.cpp
 )
 target_include_directories(mensura_render PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(mensura_render PUBLIC mensura_core ${VTK_LIBRARIES} PRIVATE mensura_warnings)

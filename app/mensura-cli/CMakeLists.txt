@@ -4,6 +4,12 @@ add_executable(mensura-cli
   CommandLine.cpp
   MeasureCommand.cpp
   BenchCommand.cpp
+  BenchMeasure.cpp
 )
 target_link_libraries(mensura-cli PRIVATE mensura_core mensura_warnings)
+if(TARGET mensura_render) # not in GUI-less builds (the fuzz preset)
+  target_sources(mensura-cli PRIVATE RenderCommand.cpp)
+  target_link_libraries(mensura-cli PRIVATE mensura_render)
+  target_compile_definitions(mensura-cli PRIVATE MENSURA_CLI_HAS_RENDER)
+endif()
 install(TARGETS mensura-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,11 +12,18 @@ struct Subcommand {
 
 int runMeasure(int argc, char** argv);
 int runBench(int argc, char** argv);
+#ifdef MENSURA_CLI_HAS_RENDER
+int runRender(int argc, char** argv);
+#endif
 
 inline constexpr Subcommand subcommands[] = {
     {"measure", "measure a mesh with a training set's measurements, or one ad-hoc circumference",
      runMeasure},
     {"bench", "time the core: loading, measuring, predicting (medians)", runBench},
+#ifdef MENSURA_CLI_HAS_RENDER
+    {"render", "render meshes offscreen to a PNG (views side by side; needs an X display)",
+     runRender},
+#endif
 };
 
 } // namespace mensura::cli

@@ -1,0 +1,98 @@
+#include "render/Snapshot.h"
+
+#include "core/io/AtomicFile.h"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace mensura::render {
+
+Image renderImage(BodyScene& scene, int width, int height) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("the picture size must be positive");
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  window->SetMultiSamples(8);
+  scene.attachTo(*window);
+  window->Render();
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* data = grab->GetOutput();
+  int dims[3];
+  data->GetDimensions(dims);
+
+  Image image;
+  image.width = dims[0];
+  image.height = dims[1];
+  image.rgb.resize(3 * static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]));
+  const auto* source = static_cast<const unsigned char*>(data->GetScalarPointer());
+  const auto row = 3 * static_cast<std::size_t>(dims[0]);
+  for (int y = 0; y < dims[1]; ++y) // VTK's rows start at the bottom
+    std::memcpy(image.rgb.data() + row * static_cast<std::size_t>(y),
+                source + row * static_cast<std::size_t>(dims[1] - 1 - y), row);
+  scene.detachFrom(*window);
+  return image;
+}
+
+Image tileImages(const std::vector<Image>& tiles, int columns, Rgb background) {
+  if (tiles.empty()) return {};
+  columns = std::clamp(columns, 1, static_cast<int>(tiles.size()));
+  int cellWidth = 0, cellHeight = 0;
+  for (const Image& t : tiles) {
+    cellWidth = std::max(cellWidth, t.width);
+    cellHeight = std::max(cellHeight, t.height);
+  }
+  const int rows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
+  Image out;
+  out.width = cellWidth * columns;
+  out.height = cellHeight * rows;
+  out.rgb.resize(3 * static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height));
+  for (std::size_t i = 0; i < out.rgb.size(); i += 3)
+    std::copy(background.begin(), background.end(), out.rgb.begin() + static_cast<long>(i));
+  for (std::size_t k = 0; k < tiles.size(); ++k) {
+    const Image& t = tiles[k];
+    const int x0 = static_cast<int>(k) % columns * cellWidth + (cellWidth - t.width) / 2;
+    const int y0 = static_cast<int>(k) / columns * cellHeight + (cellHeight - t.height) / 2;
+    for (int y = 0; y < t.height; ++y)
+      std::memcpy(out.rgb.data() + 3 * (static_cast<std::size_t>(y0 + y) * out.width + x0),
+                  t.rgb.data() + 3 * static_cast<std::size_t>(y) * t.width,
+                  3 * static_cast<std::size_t>(t.width));
+  }
+  return out;
+}
+
+std::string encodePng(const Image& image) {
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(image.width, image.height, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* target = static_cast<unsigned char*>(data->GetScalarPointer());
+  const auto row = 3 * static_cast<std::size_t>(image.width);
+  for (int y = 0; y < image.height; ++y)
+    std::memcpy(target + row * static_cast<std::size_t>(image.height - 1 - y),
+                image.rgb.data() + row * static_cast<std::size_t>(y), row);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(data);
+  writer->WriteToMemoryOn();
+  writer->Write();
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  return {reinterpret_cast<const char*>(bytes->GetPointer(0)),
+          static_cast<std::size_t>(bytes->GetNumberOfValues())};
+}
+
+void writePng(const Image& image, const std::filesystem::path& path) {
+  writeFileAtomically(path, encodePng(image));
+}
+
+} // namespace mensura::render

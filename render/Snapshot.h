@@ -1,0 +1,40 @@
+#pragma once
+// Offscreen pictures of a BodyScene, for the CLI's `render` and the evaluation's picture strips.
+// Debian's VTK has no EGL or OSMesa back end, so an X display is needed (Xvfb will do:
+// xvfb-run -a -s "-screen 0 1280x800x24").
+
+#include "render/BodyScene.h"
+#include "render/ColorMaps.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mensura::render {
+
+// 8-bit RGB, row 0 at the top.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> rgb;
+
+  Rgb pixel(int x, int y) const {
+    const auto i = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                        static_cast<std::size_t>(x));
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+};
+
+// Renders `scene` as it is (camera included) into a width x height picture.
+// Throws std::runtime_error when no OpenGL context can be made (no X display).
+Image renderImage(BodyScene& scene, int width, int height);
+
+// Lays `tiles` out left to right, `columns` to a row, on `background`; tiles may differ in size
+// (each cell is as large as the largest tile).
+Image tileImages(const std::vector<Image>& tiles, int columns, Rgb background = {255, 255, 255});
+
+std::string encodePng(const Image& image);
+// Writes atomically (a temporary file renamed into place). Throws InputError naming `path`.
+void writePng(const Image& image, const std::filesystem::path& path);
+
+} // namespace mensura::render
