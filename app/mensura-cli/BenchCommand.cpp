@@ -9,6 +9,8 @@
 
 namespace mensura::cli {
 
+int runBenchMeasure(int argc, char** argv); // BenchMeasure.cpp
+
 namespace {
 struct Suite {
   const char* name;
@@ -18,6 +20,7 @@ struct Suite {
 
 constexpr Suite suites[] = {
     {"none", "placeholder until the first suite lands", nullptr},
+    {"measure", "measureAll, linearise and gradient per measurement kind", runBenchMeasure},
 };
 } // namespace
 
