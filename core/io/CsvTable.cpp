@@ -1,12 +1,11 @@
 #include "core/io/CsvTable.h"
 
 #include "core/common/InputError.h"
+#include "core/io/FileBytes.h"
 
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <system_error>
 
 namespace mensura {
 namespace {
@@ -150,9 +149,8 @@ bool isBlank(const std::vector<std::string>& record) {
 
 CsvTable CsvTable::parse(std::string_view text, std::string source, const Limits& limits) {
   if (text.size() > limits.maxFileBytes)
-    throw InputError(source, "is " + std::to_string(text.size()) +
-                                 " bytes, larger than the limit of " +
-                                 std::to_string(limits.maxFileBytes) + " bytes");
+    throw InputError(source, "too large: " + std::to_string(text.size()) + " bytes, limit " +
+                                 std::to_string(limits.maxFileBytes));
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   std::string converted;
   if (!isValidUtf8(text)) {
@@ -195,23 +193,7 @@ CsvTable CsvTable::parse(std::string_view text, std::string source, const Limits
 }
 
 CsvTable CsvTable::read(const std::filesystem::path& file, const Limits& limits) {
-  const std::string source = file.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw InputError(source, std::filesystem::exists(file, ec) ? "is not a regular file"
-                                                               : "does not exist");
-  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
-  if (ec) throw InputError(source, "cannot be read: " + ec.message());
-  if (bytes > limits.maxFileBytes)
-    throw InputError(source, "is " + std::to_string(bytes) + " bytes, larger than the limit of " +
-                                 std::to_string(limits.maxFileBytes) + " bytes");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(source, "cannot be opened for reading");
-  std::string text(static_cast<std::size_t>(bytes), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(bytes));
-  if (static_cast<std::uintmax_t>(in.gcount()) != bytes)
-    throw InputError(source, "could not be read completely");
-  return parse(text, source, limits);
+  return parse(readFileBytes(file, limits.maxFileBytes), file.string(), limits);
 }
 
 std::optional<std::size_t> CsvTable::findColumn(std::string_view name) const {

@@ -1,6 +1,8 @@
 #include "core/io/Json.h"
 
 #include "core/common/InputError.h"
+#include "core/io/AtomicFile.h"
+#include "core/io/FileBytes.h"
 
 #include <algorithm>
 #include <charconv>
@@ -10,7 +12,6 @@
 #include <numeric>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace mensura {
 
@@ -119,8 +120,8 @@ public:
 
   JsonValue parseDocument() {
     if (text_.size() > limits_.maxJsonBytes)
-      fail("is " + std::to_string(text_.size()) + " bytes, larger than the limit of " +
-           std::to_string(limits_.maxJsonBytes) + " bytes for a JSON file");
+      throw InputError(source_, "too large: " + std::to_string(text_.size()) + " bytes, limit " +
+                                    std::to_string(limits_.maxJsonBytes) + " for a JSON file");
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
     skipWhitespace();
     if (atEnd()) fail("is empty, expected a JSON value");
@@ -493,23 +494,7 @@ JsonDocument parseJson(std::string_view text, std::string source, const Limits& 
 }
 
 JsonDocument readJsonFile(const std::filesystem::path& file, const Limits& limits) {
-  const std::string source = file.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw InputError(source, std::filesystem::exists(file, ec) ? "is not a regular file"
-                                                               : "does not exist");
-  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
-  if (ec) throw InputError(source, "cannot be read: " + ec.message());
-  if (bytes > limits.maxJsonBytes)
-    throw InputError(source, "is " + std::to_string(bytes) + " bytes, larger than the limit of " +
-                                 std::to_string(limits.maxJsonBytes) + " bytes for a JSON file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(source, "cannot be opened for reading");
-  std::string text(static_cast<std::size_t>(bytes), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(bytes));
-  if (static_cast<std::uintmax_t>(in.gcount()) != bytes)
-    throw InputError(source, "could not be read completely");
-  return parseJson(text, source, limits);
+  return parseJson(readFileBytes(file, limits.maxJsonBytes), file.string(), limits);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -673,27 +658,7 @@ std::string writeJson(const JsonValue& value, JsonStyle style) {
 }
 
 void writeJsonFile(const std::filesystem::path& file, const JsonValue& value, JsonStyle style) {
-  const std::string text = writeJson(value, style);
-  // Temporary file beside the target, then rename: a crash never leaves half a file.
-  std::filesystem::path temporary = file;
-  temporary += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error("cannot write " + file.string() + " (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw std::runtime_error("cannot write " + file.string() + ": " + ec.message());
-  }
+  writeFileAtomically(file, writeJson(value, style));
 }
 
 // ---------------------------------------------------------------------------------------------

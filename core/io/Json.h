@@ -143,7 +143,8 @@ enum class JsonStyle {
 // reads back to the same double. Throws std::domain_error for NaN or infinity, which JSON
 // cannot represent. Invalid UTF-8 in strings is written as U+FFFD.
 std::string writeJson(const JsonValue& value, JsonStyle style = JsonStyle::Pretty);
-// Writes writeJson(value, style) to `file` atomically (temporary file, then rename).
+// Writes writeJson(value, style) to `file` atomically (core/io/AtomicFile.h); throws InputError
+// naming the file when the OS refuses (permissions, disk full, missing folder).
 void writeJsonFile(const std::filesystem::path& file, const JsonValue& value,
                    JsonStyle style = JsonStyle::Pretty);
 

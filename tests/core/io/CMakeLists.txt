@@ -1,3 +1,4 @@
 mensura_add_test(JsonTest SOURCES JsonTest.cpp)
 mensura_add_test(CsvTableTest SOURCES CsvTableTest.cpp)
 mensura_add_test(MeasurementSetFileTest SOURCES MeasurementSetFileTest.cpp)
+mensura_add_test(TrainingSetFileTest SOURCES TrainingSetFileTest.cpp CylinderSet.h)

@@ -182,7 +182,7 @@ private slots:
       CsvTable::read("/nonexistent/ansur.csv");
       QFAIL("no error");
     } catch (const InputError& e) {
-      QCOMPARE(QString(e.what()), QString("/nonexistent/ansur.csv: does not exist"));
+      QCOMPARE(QString(e.what()), QString("/nonexistent/ansur.csv: file not found"));
     }
   }
 };

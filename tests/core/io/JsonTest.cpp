@@ -214,8 +214,7 @@ private slots:
     Limits limits;
     limits.maxJsonBytes = 10;
     QCOMPARE(parseError("[1,2,3,4,5,6]", limits),
-             QString("in.json:1: is 13 bytes, larger than the limit of 10 bytes for a JSON file "
-                     "(column 1)"));
+             QString("in.json: too large: 13 bytes, limit 10 for a JSON file"));
   }
 
   void readsFilesAndChecksSizeBeforeReading() {
@@ -230,13 +229,13 @@ private slots:
       QFAIL("no error");
     } catch (const InputError& e) {
       QCOMPARE(e.source(), file.string());
-      QVERIFY(QString(e.what()).contains("larger than the limit of 4 bytes"));
+      QCOMPARE(e.reason(), std::string("too large: 19 bytes, limit 4"));
     }
     try {
       readJsonFile(dir.filePath("absent.json").toStdString());
       QFAIL("no error");
     } catch (const InputError& e) {
-      QCOMPARE(e.reason(), std::string("does not exist"));
+      QCOMPARE(e.reason(), std::string("file not found"));
     }
   }
 

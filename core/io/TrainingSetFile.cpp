@@ -1,0 +1,414 @@
+#include "core/io/TrainingSetFile.h"
+
+#include "core/common/InputError.h"
+#include "core/io/Json.h"
+#include "core/io/MeasurementSetFile.h"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+namespace mensura {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------------------------------------
+// Running one task per subject over the cores.
+
+// Runs task(i) for i in [0, count) on up to `threads` threads (0: one per core). Progress is
+// reported on the calling thread. When tasks fail, the exception of the lowest index is
+// rethrown, so the error does not depend on timing; tasks after a failure are skipped.
+void parallelFor(int count, int threads, const std::function<void(int)>& task,
+                 const LoadProgress& progress, const CancellationToken& cancel) {
+  if (count <= 0) {
+    if (progress) progress(0, 0);
+    return;
+  }
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = std::clamp(threads > 0 ? threads : hardware, 1, count);
+
+  std::atomic<int> next{0};
+  std::atomic<int> firstFailure{count};
+  std::atomic<bool> stop{false};
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(count));
+  std::mutex mutex;
+  std::condition_variable changed;
+  int done = 0;
+  int running = workers;
+
+  const auto work = [&] {
+    for (;;) {
+      const int i = next.fetch_add(1);
+      if (i >= count || i > firstFailure.load() || stop.load() || cancel.isCancelled()) break;
+      try {
+        task(i);
+      } catch (...) {
+        errors[static_cast<std::size_t>(i)] = std::current_exception();
+        int expected = firstFailure.load();
+        while (i < expected && !firstFailure.compare_exchange_weak(expected, i)) {
+        }
+      }
+      {
+        const std::lock_guard lock(mutex);
+        ++done;
+      }
+      changed.notify_one();
+    }
+    {
+      const std::lock_guard lock(mutex);
+      --running;
+    }
+    changed.notify_one();
+  };
+
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(workers));
+  const auto joinAll = [&] {
+    for (std::thread& t : pool)
+      t.join();
+  };
+  try {
+    for (int t = 0; t < workers; ++t)
+      pool.emplace_back(work);
+  } catch (...) { // the OS refused a thread: stop the ones that started
+    stop = true;
+    {
+      const std::lock_guard lock(mutex);
+      running -= workers - static_cast<int>(pool.size());
+    }
+    joinAll();
+    throw;
+  }
+
+  std::exception_ptr progressError;
+  {
+    std::unique_lock lock(mutex);
+    int reported = -1;
+    for (;;) {
+      changed.wait(lock, [&] { return running == 0 || done != reported; });
+      if (done != reported) {
+        reported = done;
+        if (progress && !progressError) {
+          lock.unlock();
+          try {
+            progress(reported, count);
+          } catch (...) {
+            progressError = std::current_exception();
+            stop = true;
+          }
+          lock.lock();
+        }
+        continue;
+      }
+      if (running == 0) break;
+    }
+  }
+  joinAll();
+
+  if (progressError) std::rethrow_exception(progressError);
+  const int failed = firstFailure.load();
+  if (failed < count) std::rethrow_exception(errors[static_cast<std::size_t>(failed)]);
+  if (cancel.isCancelled()) throw Cancelled();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Manifest checks.
+
+// A path from the manifest, relative to the set's folder and never leaving it.
+fs::path pathInside(const fs::path& dir, const JsonNode& node) {
+  const std::string& text = node.asNonEmptyString();
+  if (std::any_of(text.begin(), text.end(), [](char c) { return c >= 0 && c < 0x20; }))
+    node.fail("contains a control character");
+  if (text.find('\\') != std::string::npos)
+    node.fail("uses '\\'; write paths with '/' (\"subjects/0001.ply\")");
+  if (text.front() == '/' || (text.size() >= 2 && text[1] == ':'))
+    node.fail("is an absolute path; paths must be relative to the set's folder");
+  const fs::path relative(text);
+  for (const fs::path& part : relative)
+    if (part == "..") node.fail("climbs out of the set's folder with \"..\"");
+  return dir / relative;
+}
+
+Eigen::Vector3d axisFromJson(const JsonNode& node) {
+  const std::string& axis = node.asOneOf({"x", "y", "z", "-x", "-y", "-z"});
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  v[axis.back() - 'x'] = axis.front() == '-' ? -1.0 : 1.0;
+  return v;
+}
+
+std::string axisName(const Eigen::Vector3d& v, const char* what) {
+  for (int i = 0; i < 3; ++i)
+    for (const double sign : {1.0, -1.0})
+      if (v == sign * Eigen::Vector3d::Unit(i))
+        return std::string(sign < 0 ? "-" : "") + static_cast<char>('x' + i);
+  throw std::invalid_argument(std::string("training set: the ") + what +
+                              " axis must be one of x, y, z, -x, -y, -z");
+}
+
+struct SubjectEntry {
+  std::string id;
+  fs::path mesh;
+  std::map<std::string, std::string> metadata;
+};
+
+std::string metadataText(const JsonNode& value) {
+  switch (value.type()) {
+  case JsonValue::Type::String:
+    return value.asString();
+  case JsonValue::Type::Number:
+    return writeJson(value.value(), JsonStyle::Compact);
+  case JsonValue::Type::Bool:
+    return value.asBool() ? "true" : "false";
+  default:
+    value.fail("must be a string, a number or a boolean");
+  }
+}
+
+std::vector<SubjectEntry> parseSubjects(const fs::path& dir, const JsonNode& subjects,
+                                        const Limits& limits) {
+  if (subjects.size() > limits.maxSubjects)
+    subjects.fail("lists " + std::to_string(subjects.size()) +
+                  " subjects, more than the limit of " + std::to_string(limits.maxSubjects));
+  std::vector<SubjectEntry> entries;
+  entries.reserve(subjects.size());
+  std::map<std::string, std::size_t> ids;
+  std::map<fs::path, std::size_t> meshes;
+  for (const JsonNode& node : subjects.elements()) {
+    node.allowOnly({"id", "mesh", "metadata"});
+    SubjectEntry entry;
+    const JsonNode mesh = node.get("mesh");
+    entry.mesh = pathInside(dir, mesh);
+    entry.id = node.has("id") ? node.get("id").asNonEmptyString()
+                              : fs::path(mesh.asString()).stem().string();
+    if (const auto it = ids.find(entry.id); it != ids.end())
+      (node.has("id") ? node.get("id") : mesh)
+          .fail("repeats the subject id \"" + entry.id + "\" of subjects[" +
+                std::to_string(it->second) + "]");
+    if (const auto it = meshes.find(entry.mesh.lexically_normal()); it != meshes.end())
+      mesh.fail("is the mesh of subjects[" + std::to_string(it->second) + "] too");
+    ids.emplace(entry.id, entries.size());
+    meshes.emplace(entry.mesh.lexically_normal(), entries.size());
+    if (const auto metadata = node.find("metadata"))
+      for (const auto& [key, value] : metadata->members()) {
+        if (key.empty()) value.fail("is a metadata entry without a name");
+        entry.metadata[key] = metadataText(value);
+      }
+    entries.push_back(std::move(entry));
+  }
+  return entries;
+}
+
+// A subject must share the template's connectivity: same vertex count, same faces.
+void checkSubjectTopology(const fs::path& file, const TriangleMesh& subject,
+                          const TriangleMesh& templateMesh, const fs::path& templateFile) {
+  const std::string source = file.string();
+  const std::string of = " (" + templateFile.filename().string() + ")";
+  if (subject.vertexCount() != templateMesh.vertexCount())
+    throw InputError(source, "has " + std::to_string(subject.vertexCount()) +
+                                 " vertices, the template" + of + " has " +
+                                 std::to_string(templateMesh.vertexCount()) +
+                                 "; every subject must have the template's vertices in order");
+  if (subject.faceCount() != templateMesh.faceCount())
+    throw InputError(source, "has " + std::to_string(subject.faceCount()) + " faces, the template" +
+                                 of + " has " + std::to_string(templateMesh.faceCount()) +
+                                 "; every subject must share the template's faces");
+  if (subject.faces == templateMesh.faces) return;
+  for (int f = 0; f < subject.faceCount(); ++f)
+    if (subject.faces.row(f) != templateMesh.faces.row(f)) {
+      const auto text = [](const Faces& faces, int row) {
+        return "(" + std::to_string(faces(row, 0)) + ", " + std::to_string(faces(row, 1)) + ", " +
+               std::to_string(faces(row, 2)) + ")";
+      };
+      throw InputError(source, "face " + std::to_string(f) + " is " + text(subject.faces, f) +
+                                   ", the template" + of + " has " + text(templateMesh.faces, f) +
+                                   "; every subject must share the template's faces");
+    }
+}
+
+} // namespace
+
+TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoadOptions& options) {
+  std::error_code ec;
+  const bool isFile = fs::is_regular_file(dirOrManifest, ec);
+  const fs::path dir = isFile ? dirOrManifest.parent_path() : dirOrManifest;
+  const fs::path manifestFile = isFile ? dirOrManifest : dir / trainingSetManifestName;
+  if (!isFile && !fs::is_directory(dir, ec))
+    throw InputError(dir.string(), fs::exists(dir, ec)
+                                       ? "is neither a training-set folder nor its manifest"
+                                       : "folder not found");
+  if (!fs::exists(manifestFile, ec))
+    throw InputError(manifestFile.string(), "file not found; a training-set folder holds a "
+                                            "manifest.json (see docs/training-set-format.md)");
+  const Limits& limits = options.limits;
+  const JsonDocument manifest = readJsonFile(manifestFile, limits);
+  const JsonNode root = manifest.root();
+  root.allowOnly({"format", "version", "name", "description", "units", "up", "front", "template",
+                  "measurements", "subjects"});
+
+  const JsonNode format = root.get("format");
+  if (format.asString() != trainingSetFormatId)
+    format.fail(std::string("must be \"") + trainingSetFormatId + "\", not \"" + format.asString() +
+                "\"");
+  const JsonNode version = root.get("version");
+  if (version.asInt() != trainingSetFormatVersion)
+    version.fail("is " + std::to_string(version.asInt()) + "; this Mensura reads version " +
+                 std::to_string(trainingSetFormatVersion));
+  const JsonNode units = root.get("units");
+  if (units.asString() != "mm")
+    units.fail("must be \"mm\", not \"" + units.asString() +
+               "\": convert the meshes to millimetres (the unit of ANSUR and ISO 7250)");
+  if (const auto description = root.find("description")) description->asString();
+
+  TrainingSet set;
+  set.name = root.get("name").asNonEmptyString();
+  const JsonNode upNode = root.get("up");
+  const JsonNode frontNode = root.get("front");
+  const Eigen::Vector3d up = axisFromJson(upNode);
+  const Eigen::Vector3d front = axisFromJson(frontNode);
+  if (std::abs(up.dot(front)) > 0.5) frontNode.fail("must be perpendicular to \"up\"");
+
+  const fs::path templateFile = pathInside(dir, root.get("template"));
+  const fs::path measurementsFile = pathInside(dir, root.get("measurements"));
+  const std::vector<SubjectEntry> entries = parseSubjects(dir, root.get("subjects"), limits);
+
+  MeshReadOptions meshOptions;
+  meshOptions.limits = limits;
+  set.templateMesh = readMesh(templateFile, meshOptions);
+  set.measurementSet = readMeasurementSetFile(
+      measurementsFile, TopologySize{set.templateMesh.vertexCount(), set.templateMesh.faceCount()},
+      limits);
+  set.measurementSet.up = up;
+  set.measurementSet.front = front;
+  if (!options.loadSubjects) return set;
+
+  set.subjects.resize(entries.size());
+  parallelFor(
+      static_cast<int>(entries.size()), options.threads,
+      [&](int i) {
+        const SubjectEntry& entry = entries[static_cast<std::size_t>(i)];
+        TriangleMesh mesh = readMesh(entry.mesh, meshOptions);
+        checkSubjectTopology(entry.mesh, mesh, set.templateMesh, templateFile);
+        TrainingSubject& subject = set.subjects[static_cast<std::size_t>(i)];
+        subject.id = entry.id;
+        subject.vertices = std::move(mesh.vertices);
+        subject.metadata = entry.metadata;
+      },
+      options.progress, options.cancel);
+  return set;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+namespace {
+
+// A file name made from a subject id: [A-Za-z0-9._-] kept, anything else '_', unique.
+std::string fileNameFor(const std::string& id, std::set<std::string>& taken) {
+  std::string name;
+  for (const char c : id) {
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '-' || c == '_' || c == '.';
+    name += safe ? c : '_';
+  }
+  if (name.empty() || name.front() == '.') name.insert(name.begin(), '_');
+  if (name.size() > 100) name.resize(100);
+  const auto lower = [](std::string s) {
+    for (char& c : s)
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s; // case-insensitive file systems must not merge two subjects
+  };
+  std::string unique = name;
+  for (int n = 2; taken.count(lower(unique)); ++n)
+    unique = name + "-" + std::to_string(n);
+  taken.insert(lower(unique));
+  return unique;
+}
+
+// Metadata that reads as a JSON number is written as one ("31", not "\"31\"").
+JsonValue metadataValue(const std::string& text) {
+  if (text.empty() || text.size() > 32) return JsonValue(text);
+  try {
+    const JsonDocument doc = parseJson(text, "metadata");
+    if (doc.value.isNumber() && writeJson(doc.value, JsonStyle::Compact) == text) return doc.value;
+  } catch (const InputError&) {
+  }
+  return JsonValue(text);
+}
+
+} // namespace
+
+void writeTrainingSet(const fs::path& dir, const TrainingSet& set,
+                      const TrainingSetWriteOptions& options) {
+  if (options.subjectFormat != MeshFormat::Ply && options.subjectFormat != MeshFormat::Obj)
+    throw std::invalid_argument("training set: subjects are written as PLY or OBJ");
+  if (set.name.empty()) throw std::invalid_argument("training set: the name is empty");
+  const std::string upName = axisName(set.measurementSet.up, "up");
+  const std::string frontName = axisName(set.measurementSet.front, "front");
+  if (upName.back() == frontName.back())
+    throw std::invalid_argument("training set: the up and front axes must differ");
+  std::set<std::string> ids;
+  for (const TrainingSubject& s : set.subjects) {
+    if (s.id.empty()) throw std::invalid_argument("training set: a subject has an empty id");
+    if (!ids.insert(s.id).second)
+      throw std::invalid_argument("training set: the subject id \"" + s.id + "\" repeats");
+    if (s.vertices.rows() != set.templateMesh.vertices.rows())
+      throw std::invalid_argument("training set: subject \"" + s.id + "\" has " +
+                                  std::to_string(s.vertices.rows()) + " vertices, the template " +
+                                  std::to_string(set.templateMesh.vertices.rows()));
+  }
+  const JsonValue measurements = measurementSetToJson(set.measurementSet);
+
+  std::error_code ec;
+  fs::create_directories(dir / "subjects", ec);
+  if (ec) throw InputError(dir.string(), "cannot create the folder: " + ec.message());
+
+  const std::string extension = options.subjectFormat == MeshFormat::Ply ? ".ply" : ".obj";
+  MeshWriteOptions meshOptions;
+  meshOptions.binary = options.binary;
+  meshOptions.singlePrecision = options.singlePrecision;
+  const std::string templateName = "template" + extension;
+  writeMesh(dir / templateName, set.templateMesh, meshOptions);
+  writeJsonFile(dir / "measurements.json", measurements);
+
+  std::set<std::string> taken;
+  std::vector<std::string> files;
+  for (const TrainingSubject& s : set.subjects)
+    files.push_back("subjects/" + fileNameFor(s.id, taken) + extension);
+  parallelFor(
+      static_cast<int>(set.subjects.size()), options.threads,
+      [&](int i) {
+        const TrainingSubject& subject = set.subjects[static_cast<std::size_t>(i)];
+        writeMesh(dir / files[static_cast<std::size_t>(i)],
+                  TriangleMesh{subject.vertices, set.templateMesh.faces}, meshOptions);
+      },
+      options.progress, options.cancel);
+
+  JsonValue manifest = JsonValue::object();
+  manifest.set("format", trainingSetFormatId);
+  manifest.set("version", trainingSetFormatVersion);
+  manifest.set("name", set.name);
+  manifest.set("units", "mm");
+  manifest.set("up", upName);
+  manifest.set("front", frontName);
+  manifest.set("template", templateName);
+  manifest.set("measurements", "measurements.json");
+  JsonValue& subjects = manifest.set("subjects", JsonValue::array());
+  for (std::size_t i = 0; i < set.subjects.size(); ++i) {
+    JsonValue& entry = subjects.push(JsonValue::object());
+    entry.set("id", set.subjects[i].id);
+    entry.set("mesh", files[i]);
+    if (set.subjects[i].metadata.empty()) continue;
+    JsonValue& metadata = entry.set("metadata", JsonValue::object());
+    for (const auto& [key, value] : set.subjects[i].metadata)
+      metadata.set(key, metadataValue(value));
+  }
+  writeJsonFile(dir / trainingSetManifestName, manifest);
+}
+
+} // namespace mensura

@@ -1,0 +1,69 @@
+#pragma once
+// The registered training-set folder ("CAESAR-style"), documented for users in
+// docs/training-set-format.md:
+//
+//   my-set/
+//     manifest.json        format id + version, name, units, up/front axes, file list, subjects
+//     template.ply         the mesh whose faces every subject shares
+//     measurements.json    landmarks, body parts and measurement definitions (MeasurementSetFile)
+//     subjects/*.ply|obj   one mesh per subject, the template's vertices in the same order
+//
+// Loading checks everything a later stage would trip over and reports the FIRST offending file
+// (in manifest order) and why, as an InputError: a manifest path that climbs out of the folder,
+// counts past the Limits, units other than mm, a subject whose vertex count or faces differ from
+// the template, a landmark or part index out of range, a measurement naming a missing landmark
+// or part. Subjects load in parallel over the cores; the result does not depend on the thread
+// count.
+
+#include "core/common/Cancellation.h"
+#include "core/common/Limits.h"
+#include "core/io/MeshFile.h"
+#include "core/population/TrainingSet.h"
+
+#include <filesystem>
+#include <functional>
+
+namespace mensura {
+
+inline constexpr const char* trainingSetFormatId = "mensura-training-set";
+inline constexpr int trainingSetFormatVersion = 1;
+inline constexpr const char* trainingSetManifestName = "manifest.json";
+
+// Called with the number of subjects done so far and the total, always on the calling thread,
+// with `done` increasing and a last call (total, total) on success.
+using LoadProgress = std::function<void(int done, int total)>;
+
+struct TrainingSetLoadOptions {
+  Limits limits = defaultLimits;
+  bool loadSubjects = true; // false: manifest, template and measurements only (subjects empty)
+  int threads = 0;          // 0: one per core
+  LoadProgress progress;    // optional
+  CancellationToken cancel; // checked between subjects; a cancelled load throws Cancelled
+};
+
+// dir:     in, the set's folder, or its manifest.json
+// options: in, see above
+// Returns the set with measurementSet.up/front from the manifest and subjects in manifest order.
+// Throws InputError (the first offending file and why) or Cancelled.
+TrainingSet loadTrainingSet(const std::filesystem::path& dir,
+                            const TrainingSetLoadOptions& options = {});
+
+struct TrainingSetWriteOptions {
+  MeshFormat subjectFormat = MeshFormat::Ply; // Ply or Obj, for the template and the subjects
+  bool binary = true;                         // PLY only
+  bool singlePrecision = false;               // PLY only: float coordinates (half the size)
+  int threads = 0;                            // 0: one per core
+  LoadProgress progress;                      // optional: subjects written so far
+  CancellationToken cancel;
+};
+
+// Writes `set` as a training-set folder that loadTrainingSet reads back. Creates `dir` if
+// needed. Each file is written atomically and the manifest last, so an interrupted write never
+// leaves a manifest that lists missing files. Subject file names are made from the ids (unsafe
+// characters replaced). Throws std::invalid_argument for a set that would not load (subject
+// vertex counts, empty or repeated ids, up/front not ±x/±y/±z), InputError for an OS error,
+// Cancelled if cancelled.
+void writeTrainingSet(const std::filesystem::path& dir, const TrainingSet& set,
+                      const TrainingSetWriteOptions& options = {});
+
+} // namespace mensura
