@@ -7,6 +7,7 @@
 #include "core/measure/SegmentGradient.h"
 #include "core/mesh/MeshTopology.h"
 
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -59,10 +60,6 @@ struct Measurer::Impl {
 
   const SliceDomain& domainOf(const CircumferenceDefinition& c) const {
     return c.part < 0 ? *wholeMesh : *partDomains[static_cast<std::size_t>(c.part)];
-  }
-  EdgePath path(const GeodesicDefinition& g, const Vertices& v) const {
-    // Reachability is checked in validate(), so the search always finds the target.
-    return *shortestEdgePath(topology, v, g.from, g.to);
   }
   Linearisation linearise(const MeasurementDefinition& m, const Vertices& v) const;
 };
@@ -139,10 +136,15 @@ void Measurer::Impl::validate() {
 
 Linearisation Measurer::Impl::linearise(const MeasurementDefinition& m, const Vertices& v) const {
   const auto pathSegments = [&](const GeodesicDefinition& g, Linearisation& lin) {
-    const EdgePath p = path(g, v);
-    for (std::size_t i = 0; i + 1 < p.vertices.size(); ++i) {
+    // validate() checked that an edge path exists, so only NaN coordinates can hide the target.
+    const std::optional<EdgePath> p = shortestEdgePath(topology, v, g.from, g.to);
+    if (!p) {
+      lin.value = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    for (std::size_t i = 0; i + 1 < p->vertices.size(); ++i) {
       lin.segments.push_back(
-          {{p.vertices[i], p.vertices[i], 0.0}, {p.vertices[i + 1], p.vertices[i + 1], 0.0}});
+          {{p->vertices[i], p->vertices[i], 0.0}, {p->vertices[i + 1], p->vertices[i + 1], 0.0}});
       lin.value += lin.segmentLength(lin.segments.back(), v);
     }
   };

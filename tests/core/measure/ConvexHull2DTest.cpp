@@ -2,6 +2,7 @@
 
 #include <QtTest>
 
+#include <cmath>
 #include <random>
 
 using namespace mensura;
@@ -33,6 +34,10 @@ private slots:
     QCOMPARE(convexHull2D(std::vector<Eigen::Vector2d>{{3, 4}, {3, 4}}).size(), std::size_t(1));
     const std::vector<Eigen::Vector2d> line{{2, 2}, {0, 0}, {1, 1}, {3, 3}, {1, 1}};
     QCOMPARE(convexHull2D(line), (std::vector<int>{1, 3}));
+    const double nan = std::nan("");
+    const std::vector<Eigen::Vector2d> withNan{{0, 0}, {nan, 1}, {1, 0}, {0, nan}, {0, 1}};
+    QCOMPARE(convexHull2D(withNan), (std::vector<int>{0, 2, 4}));
+    QVERIFY(convexHull2D(std::vector<Eigen::Vector2d>{{nan, nan}}).empty());
   }
 
   void randomCloudIsEnclosedByAConvexCounterClockwiseHull() {

@@ -240,6 +240,20 @@ private slots:
     QVERIFY_THROWS_EXCEPTION(std::out_of_range, measurer.measure(99, mesh.vertices));
   }
 
+  void nanVerticesGiveNanNotACrash() {
+    const TriangleMesh mesh = cappedCylinder(r, h, n, rings);
+    const Measurer measurer(mesh.faces, cylinderSet());
+    Vertices v = mesh.vertices;
+    v.row(at(4, 0)).setConstant(std::nan("")); // on the circumferences and the composite
+    v.row(at(0, 0)).setConstant(std::nan("")); // an end of the Euclidean distance
+    const Eigen::VectorXd values = measurer.measureAll(v);
+    QVERIFY(std::isnan(values[0]));
+    QVERIFY(std::isnan(values[1])); // the geodesic from it
+    QVERIFY(std::isnan(values[5])); // the composite through the other one
+    for (int i = 0; i < measurer.count(); ++i)
+      (void)measurer.gradient(i, v);
+  }
+
   void upAxisIsNormalised() {
     const TriangleMesh mesh = cappedCylinder(r, h, n, rings);
     MeasurementSet set = cylinderSet();
