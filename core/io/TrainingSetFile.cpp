@@ -3,6 +3,7 @@
 #include "core/common/InputError.h"
 #include "core/io/Json.h"
 #include "core/io/MeasurementSetFile.h"
+#include "core/measure/Measurer.h"
 
 #include <algorithm>
 #include <atomic>
@@ -204,20 +205,20 @@ std::vector<SubjectEntry> parseSubjects(const fs::path& dir, const JsonNode& sub
   return entries;
 }
 
-// A subject must share the template's connectivity: same vertex count, same faces.
-void checkSubjectTopology(const fs::path& file, const TriangleMesh& subject,
-                          const TriangleMesh& templateMesh, const fs::path& templateFile) {
-  const std::string source = file.string();
-  const std::string of = " (" + templateFile.filename().string() + ")";
+} // namespace
+
+void requireTemplateTopology(const std::string& source, const TriangleMesh& subject,
+                             const TriangleMesh& templateMesh, const std::string& templateName) {
+  const std::string of = templateName.empty() ? "" : " (" + templateName + ")";
   if (subject.vertexCount() != templateMesh.vertexCount())
-    throw InputError(source, "has " + std::to_string(subject.vertexCount()) +
-                                 " vertices, the template" + of + " has " +
-                                 std::to_string(templateMesh.vertexCount()) +
-                                 "; every subject must have the template's vertices in order");
+    throw InputError(source,
+                     "has " + std::to_string(subject.vertexCount()) + " vertices, the template" +
+                         of + " has " + std::to_string(templateMesh.vertexCount()) +
+                         "; meshes of this set must have the template's vertices, in order");
   if (subject.faceCount() != templateMesh.faceCount())
     throw InputError(source, "has " + std::to_string(subject.faceCount()) + " faces, the template" +
                                  of + " has " + std::to_string(templateMesh.faceCount()) +
-                                 "; every subject must share the template's faces");
+                                 "; meshes of this set must share the template's faces");
   if (subject.faces == templateMesh.faces) return;
   for (int f = 0; f < subject.faceCount(); ++f)
     if (subject.faces.row(f) != templateMesh.faces.row(f)) {
@@ -227,11 +228,9 @@ void checkSubjectTopology(const fs::path& file, const TriangleMesh& subject,
       };
       throw InputError(source, "face " + std::to_string(f) + " is " + text(subject.faces, f) +
                                    ", the template" + of + " has " + text(templateMesh.faces, f) +
-                                   "; every subject must share the template's faces");
+                                   "; meshes of this set must share the template's faces");
     }
 }
-
-} // namespace
 
 TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoadOptions& options) {
   std::error_code ec;
@@ -285,6 +284,11 @@ TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoad
       limits);
   set.measurementSet.up = up;
   set.measurementSet.front = front;
+  try { // what only the topology can tell, e.g. a geodesic between unconnected vertices
+    const Measurer check(set.templateMesh.faces, set.measurementSet);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(measurementsFile.string(), e.what());
+  }
   if (!options.loadSubjects) return set;
 
   set.subjects.resize(entries.size());
@@ -293,7 +297,8 @@ TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoad
       [&](int i) {
         const SubjectEntry& entry = entries[static_cast<std::size_t>(i)];
         TriangleMesh mesh = readMesh(entry.mesh, meshOptions);
-        checkSubjectTopology(entry.mesh, mesh, set.templateMesh, templateFile);
+        requireTemplateTopology(entry.mesh.string(), mesh, set.templateMesh,
+                                templateFile.filename().string());
         TrainingSubject& subject = set.subjects[static_cast<std::size_t>(i)];
         subject.id = entry.id;
         subject.vertices = std::move(mesh.vertices);

@@ -48,6 +48,11 @@ struct TrainingSetLoadOptions {
 TrainingSet loadTrainingSet(const std::filesystem::path& dir,
                             const TrainingSetLoadOptions& options = {});
 
+// Throws InputError(source, ...) unless `mesh` has the template's vertex count and exactly its
+// faces, i.e. it is registered to the template. templateName: in, for the message ("template.ply").
+void requireTemplateTopology(const std::string& source, const TriangleMesh& mesh,
+                             const TriangleMesh& templateMesh, const std::string& templateName);
+
 struct TrainingSetWriteOptions {
   MeshFormat subjectFormat = MeshFormat::Ply; // Ply or Obj, for the template and the subjects
   bool binary = true;                         // PLY only

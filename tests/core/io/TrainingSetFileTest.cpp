@@ -435,8 +435,8 @@ private slots:
     bigger.vertices.row(bigger.vertices.rows() - 1) << 0, 500, 0; // unused vertex
     writeMesh(set.file("subjects/c2.ply"), bigger);
     QCOMPARE(set.error(), QString("SET/subjects/c2.ply: has 63 vertices, the template "
-                                  "(template.obj) has 62; every subject must have the template's "
-                                  "vertices in order"));
+                                  "(template.obj) has 62; meshes of this set must have the "
+                                  "template's vertices, in order"));
   }
 
   void refusesASubjectWithOtherFaces() {
@@ -445,14 +445,14 @@ private slots:
     fewer.faces.conservativeResize(fewer.faces.rows() - 12, 3); // no top cap
     writeMesh(set.file("subjects/c3.obj"), fewer);
     QCOMPARE(set.error(), QString("SET/subjects/c3.obj: has 108 faces, the template (template.obj) "
-                                  "has 120; every subject must share the template's faces"));
+                                  "has 120; meshes of this set must share the template's faces"));
 
     TriangleMesh rotated = CylinderSet::mesh(80.0, 900.0);
     const Eigen::RowVector3i f = rotated.faces.row(40);
     rotated.faces.row(40) << f[1], f[2], f[0]; // same triangle, another first corner
     writeMesh(set.file("subjects/c3.obj"), rotated);
     QVERIFY(set.error().startsWith("SET/subjects/c3.obj: face 40 is ("));
-    QVERIFY(set.error().endsWith("; every subject must share the template's faces"));
+    QVERIFY(set.error().endsWith("; meshes of this set must share the template's faces"));
   }
 
   void reportsTheFirstBadSubjectInManifestOrder() {
