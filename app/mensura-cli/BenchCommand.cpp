@@ -10,6 +10,7 @@
 namespace mensura::cli {
 
 int runBenchMeasure(int argc, char** argv); // BenchMeasure.cpp
+int runBenchLoad(int argc, char** argv);    // BenchLoad.cpp
 
 namespace {
 struct Suite {
@@ -19,7 +20,7 @@ struct Suite {
 };
 
 constexpr Suite suites[] = {
-    {"none", "placeholder until the first suite lands", nullptr},
+    {"load", "load a registered training set (300 x 30k synthetic by default)", runBenchLoad},
     {"measure", "measureAll, linearise and gradient per measurement kind", runBenchMeasure},
 };
 } // namespace

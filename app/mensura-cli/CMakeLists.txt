@@ -5,6 +5,7 @@ add_executable(mensura-cli
   MeasureCommand.cpp
   BenchCommand.cpp
   BenchMeasure.cpp
+  BenchLoad.cpp
 )
 target_link_libraries(mensura-cli PRIVATE mensura_core mensura_warnings)
 if(TARGET mensura_render) # not in GUI-less builds (the fuzz preset)
