@@ -49,9 +49,8 @@ public:
 
   MeshContents parse() {
     if (text_.empty()) builder_.fail("empty file");
-    if (const void* nul = std::memchr(text_.data(), '\0', text_.size()))
-      builder_.fail("not a text file: a NUL byte at offset " +
-                    std::to_string(static_cast<const char*>(nul) - text_.data()));
+    if (const std::size_t at = text::findBinaryByte(text_); at != std::string_view::npos)
+      builder_.fail("not a text file: binary data at byte " + std::to_string(at));
     std::size_t vertices = 0, faces = 0;
     countStatements(text_, vertices, faces);
     builder_.reserve(vertices, faces);
@@ -73,6 +72,8 @@ public:
         group(text::trim(rest));
       else if (keyword == "l" || keyword == "p")
         ++ignoredElements_;
+      else if (text::findBinaryByte(line, line.size()) != std::string_view::npos)
+        builder_.fail("not a text file: binary data on this line", line_);
       else if (!isIgnoredStatement(keyword))
         builder_.fail("unknown statement " + text::quoted(keyword), line_);
     }

@@ -19,9 +19,8 @@ public:
 
   MeshContents parse() {
     if (text_.empty()) builder_.fail("empty file");
-    if (const void* nul = std::memchr(text_.data(), '\0', text_.size()))
-      builder_.fail("not a text OFF file: a NUL byte at offset " +
-                    std::to_string(static_cast<const char*>(nul) - text_.data()) +
+    if (const std::size_t at = text::findBinaryByte(text_); at != std::string_view::npos)
+      builder_.fail("not a text file: binary data at byte " + std::to_string(at) +
                     " (binary OFF is not supported)");
     std::string_view rest = nextContentLine("the OFF keyword");
     const std::string_view keyword = text::nextToken(rest);

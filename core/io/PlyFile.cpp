@@ -521,6 +521,8 @@ void readElementAscii(AsciiReader& in, const Element& element, const Layout& lay
       const Property& property = element.properties[p];
       if (!property.isList) {
         values[p] = in.number(element, i);
+        if (property.type == Type::Float32) // as the binary reader would see it
+          values[p] = static_cast<float>(values[p]);
         continue;
       }
       const std::int64_t items = in.integer(element, i);

@@ -2,6 +2,7 @@
 // Line and token scanning for the text mesh formats (OBJ, ASCII PLY, OFF, ASCII STL): no
 // allocation, CRLF accepted, numbers parsed with std::from_chars (locale-independent, exact).
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -12,6 +13,18 @@ namespace mensura::text {
 
 inline bool isBlank(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// The offset of the first byte in the first `window` bytes that no text file contains (NUL and
+// other control characters except tab, line feed, vertical tab, form feed and carriage return),
+// or npos. Used to refuse binary data with a clear message instead of a parse error.
+inline std::size_t findBinaryByte(std::string_view text, std::size_t window = 4096) {
+  const std::size_t end = std::min(text.size(), window);
+  for (std::size_t i = 0; i < end; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && (c < '\t' || c > '\r')) || c == 0x7f) return i;
+  }
+  return std::string_view::npos;
 }
 
 // Splits text into lines; a trailing '\r' (CRLF files) is dropped. Line numbers are 1-based.

@@ -1,2 +1,3 @@
 mensura_add_test(MeshTopologyTest SOURCES MeshTopologyTest.cpp)
 mensura_add_test(AnalyticShapesTest SOURCES AnalyticShapesTest.cpp)
+mensura_add_test(MeshValidationTest SOURCES MeshValidationTest.cpp)
