@@ -35,6 +35,11 @@ struct PredictionParameters {
   double gradientTolerance = 1e-8;      // stop when |grad| is below (paper §4.3)
   double relativeEnergyTolerance = 1e8 * 2.220446049250313e-16; // 1e8 machine eps (§4.3)
   Stage2Solver stage2Solver = Stage2Solver::GaussNewton;
+  // Stage-1 progress reports carry a freshly reconstructed mesh every this many iterations
+  // (each costs one product with the 3m x k basis, ~10 ms at 60k triangles); the reports in
+  // between repeat the last mesh, and 0 sends only the start and end shapes. Results do not
+  // depend on it. A GUI at 60k triangles might choose 5.
+  int stage1MeshInterval = 1;
 };
 
 // One entry per measurement of the model, in model order; nullopt = not set, to be inferred.

@@ -14,7 +14,10 @@ namespace mensura {
 
 class Predictor {
 public:
-  explicit Predictor(std::shared_ptr<const Model> model);
+  // prepareStage2: factorise the stage-2 smoothness system now (about 0.4 s at 60k triangles)
+  // rather than on the first Gauss-Newton prediction. Throws std::invalid_argument for a null
+  // model or measurement definitions that do not fit its topology.
+  explicit Predictor(std::shared_ptr<const Model> model, bool prepareStage2 = true);
   ~Predictor();
   Predictor(Predictor&&) noexcept;
   Predictor& operator=(Predictor&&) noexcept;

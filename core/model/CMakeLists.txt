@@ -1,1 +1,2 @@
-target_sources(mensura_core PRIVATE)
+target_sources(mensura_core PRIVATE FeatureAnalysis.cpp MeasurementInference.cpp Roughness.cpp
+  ShapeSpace.cpp Training.cpp)

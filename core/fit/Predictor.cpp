@@ -1,0 +1,230 @@
+#include "core/fit/Predictor.h"
+
+#include "core/fit/MeasurementEnergy.h"
+#include "core/fit/ShapeSpaceFit.h"
+#include "core/fit/SmoothnessEnergy.h"
+#include "core/fit/SmoothnessSolver.h"
+#include "core/fit/VertexFit.h"
+#include "core/measure/Measurer.h"
+#include "core/mesh/MeshTopology.h"
+#include "core/model/FeatureAnalysis.h"
+#include "core/model/MeasurementInference.h"
+#include "core/model/ShapeSpace.h"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+namespace mensura {
+
+struct Predictor::Impl {
+  std::shared_ptr<const Model> model;
+  Measurer measurer;
+  MeshTopology topology;
+  SmoothnessEnergy smoothness;
+  mutable std::once_flag solverOnce;
+  mutable std::unique_ptr<SmoothnessSolver> solver;
+
+  explicit Impl(std::shared_ptr<const Model> m)
+      : model(std::move(m)), measurer(model->faces, model->measurementSet),
+        topology(model->faces, model->vertexCount()), smoothness(topology) {}
+
+  const SmoothnessSolver& smoothnessSolver() const {
+    std::call_once(solverOnce, [this] { solver = std::make_unique<SmoothnessSolver>(smoothness); });
+    return *solver;
+  }
+
+  PredictionResult predict(const Targets& targets, const PredictionParameters& parameters,
+                           const ProgressCallback& progress,
+                           const CancellationToken& cancel) const;
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void checkParameters(const PredictionParameters& p) {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (!(p.l > 0.0) || !std::isfinite(p.l)) fail("l must be a positive number");
+  if (!(p.lambda >= 0.0 && p.lambda < 1.0)) fail("lambda must be in [0, 1)");
+  if (p.s < 1) fail("s must be at least 1");
+  if (p.maxIterations < 0) fail("the iteration limit must not be negative");
+  if (!(p.gradientTolerance >= 0.0) || !(p.relativeEnergyTolerance >= 0.0))
+    fail("the tolerances must not be negative");
+  if (p.stage1MeshInterval < 0) fail("the stage-1 mesh interval must not be negative");
+}
+
+Vertices shapeOf(const ShapeSpace& space, const Eigen::VectorXd& z) {
+  return shapeFromWeights(space, z.cwiseProduct(space.sd));
+}
+
+} // namespace
+
+PredictionResult Predictor::Impl::predict(const Targets& targets,
+                                          const PredictionParameters& parameters,
+                                          const ProgressCallback& progress,
+                                          const CancellationToken& cancel) const {
+  const Model& m = *model;
+  const int count = m.measurementCount();
+  if (static_cast<int>(targets.size()) != count)
+    throw std::invalid_argument("predict: " + std::to_string(targets.size()) +
+                                " targets given, the model has " + std::to_string(count) +
+                                " measurements");
+  std::vector<int> given;
+  std::vector<double> givenValues;
+  for (int i = 0; i < count; ++i)
+    if (const auto& t = targets[std::size_t(i)]) {
+      if (!std::isfinite(*t) || *t <= 0.0)
+        throw std::invalid_argument("predict: the target of '" +
+                                    m.measurementSet.measurements[std::size_t(i)].name +
+                                    "' must be a positive number");
+      given.push_back(i);
+      givenValues.push_back(*t);
+    }
+  checkParameters(parameters);
+  const TerminationCriteria criteria{parameters.maxIterations, parameters.gradientTolerance,
+                                     parameters.relativeEnergyTolerance};
+  const ShapeSpace& space = m.shapeSpace;
+
+  PredictionResult result;
+  result.method = parameters.method;
+  result.measurements.resize(std::size_t(count));
+  const auto report = [&](Stage stage, int relinearisation, int iteration, double energy,
+                          std::shared_ptr<const Vertices> vertices, bool finished) {
+    if (!progress) return;
+    progress(Progress{stage, relinearisation, iteration, energy, std::move(vertices), finished});
+  };
+  const auto linearise = [&](const Vertices& at) {
+    std::vector<Linearisation> lins;
+    lins.reserve(given.size());
+    for (const int i : given)
+      lins.push_back(measurer.linearise(i, at));
+    return MeasurementEnergy(lins, givenValues, at);
+  };
+
+  // Feature analysis (§3.3): infer the unset measurements, W = B P, clamp at l.
+  cancel.throwIfCancelled();
+  auto start = Clock::now();
+  const InferredMeasurements inferred = inferMeasurements(m.measurementStatistics, targets);
+  Eigen::VectorXd z = clampWeights(normalisedWeights(m.featureAnalysis, inferred.values),
+                                   parameters.l);
+  auto shape = std::make_shared<const Vertices>(shapeOf(space, z));
+  const Eigen::VectorXd faValues = measurer.measureAll(*shape);
+  for (int i = 0; i < count; ++i) {
+    MeasurementOutcome& o = result.measurements[std::size_t(i)];
+    o.target = inferred.values(i);
+    o.inferred = inferred.inferred[std::size_t(i)];
+    o.afterFeatureAnalysis = o.afterStage1 = o.achieved = faValues(i);
+  }
+  result.featureAnalysisVertices = *shape;
+  result.featureAnalysis.milliseconds = millisecondsSince(start);
+  report(Stage::FeatureAnalysis, 0, 0, 0.0, shape, true);
+
+  const bool fit = !given.empty();
+  // Stage 1 (§4.1): E_m over the normalised weights, relinearised s times, then clamped.
+  if (parameters.method != Method::FeatureAnalysis && fit) {
+    start = Clock::now();
+    Vertices current = *shape;
+    int iterations = 0;
+    for (int r = 0; r < parameters.s; ++r) {
+      cancel.throwIfCancelled();
+      const MeasurementEnergy energy = linearise(current);
+      const ShapeSpaceFit stage(space, energy);
+      const MinimiserReport done = stage.minimise(
+          z, criteria, [&](int iteration, const Eigen::VectorXd& at, double e) {
+            cancel.throwIfCancelled();
+            if (progress && parameters.stage1MeshInterval > 0 &&
+                iteration % parameters.stage1MeshInterval == 0)
+              shape = std::make_shared<const Vertices>(shapeOf(space, at));
+            report(Stage::Stage1, r, iteration, e, shape, false);
+          });
+      iterations += done.iterations;
+      result.stage1.finalEnergy = done.energy;
+      if (r + 1 < parameters.s) current = shapeOf(space, z);
+    }
+    z = clampWeights(z, parameters.l);
+    shape = std::make_shared<const Vertices>(shapeOf(space, z));
+    result.stage1.iterations = iterations;
+    result.stage1.milliseconds = millisecondsSince(start);
+    report(Stage::Stage1, parameters.s - 1, iterations, result.stage1.finalEnergy, shape, true);
+  }
+  result.stage1Vertices = *shape;
+  if (parameters.method != Method::FeatureAnalysis) {
+    const Eigen::VectorXd values = fit ? measurer.measureAll(*shape) : faValues;
+    for (int i = 0; i < count; ++i)
+      result.measurements[std::size_t(i)].afterStage1 =
+          result.measurements[std::size_t(i)].achieved = values(i);
+  }
+
+  // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
+  if (parameters.method == Method::Full && fit) {
+    start = Clock::now();
+    const SmoothnessSolver* solver = parameters.stage2Solver == Stage2Solver::GaussNewton
+                                         ? &smoothnessSolver()
+                                         : nullptr;
+    const Vertices reference = *shape;
+    Vertices x = reference;
+    int iterations = 0;
+    for (int r = 0; r < parameters.s; ++r) {
+      cancel.throwIfCancelled();
+      const MeasurementEnergy energy = linearise(x);
+      const VertexFit stage(topology, smoothness, solver, energy, reference, parameters.lambda);
+      const auto observer = [&](int iteration, const Eigen::VectorXd& at, double e) {
+        cancel.throwIfCancelled();
+        if (!progress) return;
+        auto v = std::make_shared<Vertices>(at.size() / 3, 3);
+        asShapeVector(*v) = at;
+        shape = std::move(v);
+        report(Stage::Stage2, r, iteration, e, shape, false);
+      };
+      const MinimiserReport done =
+          solver ? stage.minimiseGaussNewton(x, criteria, observer, cancel)
+                 : stage.minimiseLbfgs(x, criteria, observer);
+      iterations += done.iterations;
+      result.stage2.finalEnergy = done.energy;
+    }
+    shape = std::make_shared<const Vertices>(std::move(x));
+    result.stage2.iterations = iterations;
+    result.stage2.milliseconds = millisecondsSince(start);
+    const Eigen::VectorXd values = measurer.measureAll(*shape);
+    for (int i = 0; i < count; ++i)
+      result.measurements[std::size_t(i)].achieved = values(i);
+    report(Stage::Stage2, parameters.s - 1, iterations, result.stage2.finalEnergy, shape, true);
+  }
+  result.vertices = *shape;
+  result.mahalanobis = weightsOfShape(space, result.vertices).cwiseQuotient(space.sd).norm();
+  return result;
+}
+
+Predictor::Predictor(std::shared_ptr<const Model> model, bool prepareStage2) {
+  if (!model) throw std::invalid_argument("Predictor: no model");
+  impl_ = std::make_unique<Impl>(std::move(model));
+  if (prepareStage2) impl_->smoothnessSolver();
+}
+Predictor::~Predictor() = default;
+Predictor::Predictor(Predictor&&) noexcept = default;
+Predictor& Predictor::operator=(Predictor&&) noexcept = default;
+
+const Model& Predictor::model() const {
+  return *impl_->model;
+}
+
+PredictionResult Predictor::predict(const Targets& targets, const PredictionParameters& parameters,
+                                    const ProgressCallback& progress,
+                                    const CancellationToken& cancel) const {
+  return impl_->predict(targets, parameters, progress, cancel);
+}
+
+PredictionResult predictOnce(std::shared_ptr<const Model> model, const Targets& targets,
+                             const PredictionParameters& parameters) {
+  const bool gaussNewton =
+      parameters.method == Method::Full && parameters.stage2Solver == Stage2Solver::GaussNewton;
+  return Predictor(std::move(model), gaussNewton).predict(targets, parameters);
+}
+
+} // namespace mensura

@@ -1,0 +1,34 @@
+#pragma once
+// The smoothness part of the stage-2 Gauss-Newton system, made once per topology and reused
+// by every prediction: F = 4 L + shift I (L the uniform graph Laplacian of SmoothnessEnergy,
+// so lambda F is the Hessian of lambda E_s plus a tiny shift that makes the translations,
+// which no energy sees, solvable). Factorised once with Eigen's SimplicialLDLT (AMD ordering);
+// solve() then applies F^-1 to the three coordinate columns in one pass over the factor.
+
+#include "core/fit/SmoothnessEnergy.h"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace mensura {
+
+class SmoothnessSolver {
+public:
+  static constexpr double shift = 1e-6;
+
+  explicit SmoothnessSolver(const SmoothnessEnergy& smoothness);
+
+  int vertexCount() const { return static_cast<int>(inverseDiagonal_.size()); }
+
+  // x = F^-1 b, one row per vertex. Thread-safe.
+  void solve(const Vertices& b, Vertices& x) const;
+
+private:
+  Eigen::VectorXi permutation_;     // row i of b goes to row permutation_[i] of the factor
+  std::vector<int> columnStart_;    // the strictly lower unit factor, compressed by column
+  std::vector<int> rowIndex_;
+  std::vector<double> value_;
+  Eigen::VectorXd inverseDiagonal_; // D^-1 of F = P^T L D L^T P
+};
+
+} // namespace mensura

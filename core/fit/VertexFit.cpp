@@ -1,0 +1,238 @@
+#include "core/fit/VertexFit.h"
+
+#include <Eigen/SparseCholesky>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mensura {
+namespace {
+
+double dot(const Vertices& a, const Vertices& b) {
+  return asShapeVector(a).dot(asShapeVector(b));
+}
+
+Eigen::VectorXd flatten(const Vertices& v) {
+  return asShapeVector(v);
+}
+
+Vertices unflatten(const Eigen::VectorXd& x) {
+  Vertices v(x.size() / 3, 3);
+  asShapeVector(v) = x;
+  return v;
+}
+
+} // namespace
+
+VertexFit::VertexFit(const MeshTopology& topology, const SmoothnessEnergy& smoothness,
+                     const SmoothnessSolver* solver, const MeasurementEnergy& energy,
+                     const Vertices& reference, double lambda)
+    : topology_(topology), smoothness_(smoothness), solver_(solver), energy_(energy),
+      reference_(reference), lambda_(lambda) {
+  if (!(lambda >= 0.0 && lambda < 1.0)) throw std::invalid_argument("lambda must be in [0, 1)");
+  if (reference.rows() != smoothness.vertexCount())
+    throw std::invalid_argument("VertexFit: the reference shape has the wrong vertex count");
+}
+
+double VertexFit::energy(const Vertices& x) const {
+  const Vertices d = x - reference_;
+  return (1.0 - lambda_) * energy_.value(energy_.gather(x)) + lambda_ * smoothness_.value(d);
+}
+
+double VertexFit::energy(const Vertices& x, Vertices& gradient) const {
+  const Vertices d = x - reference_;
+  Vertices compact;
+  const double em = energy_.value(energy_.gather(x), compact);
+  const double es = smoothness_.value(d, gradient);
+  gradient *= lambda_;
+  energy_.scatterAdd((1.0 - lambda_) * compact, gradient);
+  return (1.0 - lambda_) * em + lambda_ * es;
+}
+
+MinimiserReport VertexFit::minimiseLbfgs(Vertices& x, const TerminationCriteria& criteria,
+                                         const IterationObserver& observer) const {
+  Eigen::VectorXd flat = flatten(x);
+  const MinimiserReport report = mensura::minimiseLbfgs(
+      [this](const Eigen::VectorXd& v, Eigen::VectorXd& g) {
+        Vertices gradient;
+        const double e = energy(unflatten(v), gradient);
+        g = flatten(gradient);
+        return e;
+      },
+      flat, criteria, observer);
+  x = unflatten(flat);
+  return report;
+}
+
+// The Gauss-Newton system at one point: applies H, the local solve B and the preconditioner.
+class VertexFit::Step {
+public:
+  Step(const VertexFit& fit, const Vertices& x) : fit_(fit), energy_(fit.energy_) {
+    const Vertices positions = energy_.gather(x);
+    energy_.residuals(positions, residuals_);
+    factoriseLocal();
+  }
+
+  // out = H v (full mesh).
+  void applyH(const Vertices& v, Vertices& out) const {
+    const double lambda = fit_.lambda_;
+    fit_.smoothness_.applyLaplacian(v, out);
+    out *= 4.0 * lambda;
+    out += (damping() * v);
+    const std::vector<int>& mesh = energy_.vertices();
+    const auto& terms = energy_.terms();
+    for (std::size_t e = 0; e < terms.size(); ++e) {
+      const MeasurementEnergy::Term& t = terms[e];
+      Eigen::Vector3d jv = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 4; ++k)
+        jv += t.weight[std::size_t(k)] * v.row(mesh[std::size_t(t.vertex[std::size_t(k)])]).transpose();
+      const double y = 2.0 * (1.0 - lambda) * residuals_[e].dd.dot(jv);
+      for (int k = 0; k < 4; ++k)
+        out.row(mesh[std::size_t(t.vertex[std::size_t(k)])]) +=
+            (t.weight[std::size_t(k)] * y) * residuals_[e].dd.transpose();
+    }
+  }
+
+  // B r: the local system solved on the touched vertices, zero elsewhere.
+  void applyLocal(const Vertices& r, Vertices& out) {
+    const std::vector<int>& mesh = energy_.vertices();
+    localRhs_.resize(3 * Eigen::Index(mesh.size()));
+    for (std::size_t i = 0; i < mesh.size(); ++i)
+      localRhs_.segment<3>(3 * Eigen::Index(i)) = r.row(mesh[i]).transpose();
+    localSolution_ = local_.solve(localRhs_);
+    out.setZero(r.rows(), 3);
+    for (std::size_t i = 0; i < mesh.size(); ++i)
+      out.row(mesh[i]) = localSolution_.segment<3>(3 * Eigen::Index(i)).transpose();
+  }
+
+  // M^-1 r = B r + (I - B H) lambda^-1 F^-1 (I - H B) r.
+  void precondition(const Vertices& r, Vertices& out) {
+    applyLocal(r, out);
+    if (fit_.lambda_ == 0.0 || fit_.solver_ == nullptr) return;
+    applyH(out, hz_);
+    hz_ = r - hz_;
+    fit_.solver_->solve(hz_, global_);
+    global_ /= fit_.lambda_;
+    applyH(global_, hz_);
+    applyLocal(hz_, correction_);
+    out += global_ - correction_;
+  }
+
+private:
+  double damping() const {
+    return std::max(fit_.lambda_, 1e-12) * SmoothnessSolver::shift;
+  }
+
+  // H restricted to the touched vertices: the smoothness among them and all of J^T J.
+  void factoriseLocal() {
+    const double lambda = fit_.lambda_;
+    const std::vector<int>& mesh = energy_.vertices();
+    std::vector<int> compact(std::size_t(fit_.topology_.vertexCount()), -1);
+    for (std::size_t i = 0; i < mesh.size(); ++i)
+      compact[std::size_t(mesh[i])] = static_cast<int>(i);
+    std::vector<Eigen::Triplet<double>> entries;
+    for (std::size_t i = 0; i < mesh.size(); ++i) {
+      const auto ring = fit_.topology_.neighbours(mesh[i]);
+      const double diagonal = 4.0 * lambda * double(ring.size()) + damping();
+      for (int c = 0; c < 3; ++c)
+        entries.emplace_back(int(3 * i) + c, int(3 * i) + c, diagonal);
+      for (const int w : ring)
+        if (const int j = compact[std::size_t(w)]; j >= 0)
+          for (int c = 0; c < 3; ++c)
+            entries.emplace_back(int(3 * i) + c, 3 * j + c, -4.0 * lambda);
+    }
+    const auto& terms = energy_.terms();
+    for (std::size_t e = 0; e < terms.size(); ++e) {
+      const MeasurementEnergy::Term& t = terms[e];
+      const Eigen::Matrix3d uu =
+          2.0 * (1.0 - lambda) * residuals_[e].dd * residuals_[e].dd.transpose();
+      for (int k = 0; k < 4; ++k)
+        for (int l = 0; l < 4; ++l) {
+          const double w = t.weight[std::size_t(k)] * t.weight[std::size_t(l)];
+          if (w == 0.0) continue;
+          for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+              entries.emplace_back(3 * t.vertex[std::size_t(k)] + a,
+                                   3 * t.vertex[std::size_t(l)] + b, w * uu(a, b));
+        }
+    }
+    const int n = 3 * static_cast<int>(mesh.size());
+    Eigen::SparseMatrix<double> h(n, n);
+    h.setFromTriplets(entries.begin(), entries.end());
+    local_.compute(h);
+    if (local_.info() != Eigen::Success)
+      throw std::runtime_error("the local Gauss-Newton system could not be factorised");
+  }
+
+  const VertexFit& fit_;
+  const MeasurementEnergy& energy_;
+  std::vector<MeasurementEnergy::Residual> residuals_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> local_;
+  Eigen::VectorXd localRhs_, localSolution_;
+  Vertices hz_, global_, correction_; // scratch of precondition()
+};
+
+MinimiserReport VertexFit::minimiseGaussNewton(Vertices& x, const TerminationCriteria& criteria,
+                                               const IterationObserver& observer,
+                                               const CancellationToken& cancel,
+                                               const GaussNewtonSettings& settings) const {
+  if (energy_.empty() && lambda_ == 0.0) return {0, 0.0};
+  Vertices gradient;
+  double e = energy(x, gradient);
+  Termination termination(criteria, e);
+  if (termination.stopAtStart(asShapeVector(gradient).norm())) return {0, e};
+
+  MinimiserReport report;
+  report.energy = e;
+  Vertices r, z, p, q, delta, trial;
+  for (int iteration = 1;; ++iteration) {
+    cancel.throwIfCancelled();
+    Step step(*this, x);
+
+    // Preconditioned CG on H delta = -gradient.
+    delta.setZero(x.rows(), 3);
+    r = -gradient;
+    step.precondition(r, z);
+    p = z;
+    double rz = dot(r, z);
+    const double rz0 = rz;
+    for (int k = 0; k < settings.maxCgIterations && rz > 0.0; ++k) {
+      cancel.throwIfCancelled();
+      step.applyH(p, q);
+      const double pq = dot(p, q);
+      if (!(pq > 0.0)) break;
+      const double alpha = rz / pq;
+      delta += alpha * p;
+      r -= alpha * q;
+      step.precondition(r, z);
+      const double rzNext = dot(r, z);
+      if (rzNext <= settings.cgTolerance * settings.cgTolerance * rz0) break;
+      p = z + (rzNext / rz) * p;
+      rz = rzNext;
+    }
+
+    // Backtracking (Armijo) on E along delta.
+    const double slope = dot(gradient, delta);
+    if (!(slope < 0.0)) break; // no descent left: at the minimum up to rounding
+    double t = 1.0, eTrial = 0.0;
+    bool accepted = false;
+    for (int h = 0; h <= settings.maxLineSearchHalvings; ++h, t *= 0.5) {
+      trial = x + t * delta;
+      eTrial = energy(trial);
+      if (std::isfinite(eTrial) && eTrial <= e + 1e-4 * t * slope) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) break;
+    x = trial;
+    e = energy(x, gradient);
+    report.iterations = iteration;
+    report.energy = e;
+    if (observer) observer(iteration, flatten(x), e);
+    if (termination.stop(iteration, e, asShapeVector(gradient).norm())) break;
+  }
+  return report;
+}
+
+} // namespace mensura

@@ -1,0 +1,30 @@
+#pragma once
+// The training measurements as a Gaussian, and the measurements a designer did not set,
+// inferred from the ones they did: the mean of the training Gaussian conditioned on the given
+// values, mu_u + S_ug S_gg^+ (P_g - mu_g). S_gg^+ is a pseudo-inverse of the correlation
+// matrix with a relative cut-off of 1e-10, so measurements that are exact copies of each other
+// (left and right lengths of a symmetric population) do not make it singular.
+
+#include "core/model/Model.h"
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+namespace mensura {
+
+// measurements: in, n x M (n >= 2). Mean, sample covariance (n - 1), per-column min and max.
+MeasurementStatistics measurementStatistics(const Eigen::MatrixXd& measurements);
+
+struct InferredMeasurements {
+  Eigen::VectorXd values;     // M: the given value, or the conditional mean
+  std::vector<bool> inferred; // M: true where the value was not given
+};
+
+// statistics: in, of M measurements; given: in, M entries, nullopt = not set.
+// With nothing given every value is the training mean. Throws std::invalid_argument for a
+// wrong size.
+InferredMeasurements inferMeasurements(const MeasurementStatistics& statistics,
+                                       const std::vector<std::optional<double>>& given);
+
+} // namespace mensura

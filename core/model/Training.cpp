@@ -1,0 +1,120 @@
+#include "core/model/Training.h"
+
+#include "core/common/InputError.h"
+#include "core/measure/Measurer.h"
+#include "core/mesh/MeshTopology.h"
+#include "core/model/FeatureAnalysis.h"
+#include "core/model/MeasurementInference.h"
+#include "core/model/Roughness.h"
+#include "core/model/ShapeSpace.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace mensura {
+namespace {
+
+void checkSubjects(const TrainingSet& set) {
+  if (set.subjects.size() < 2)
+    throw InputError(set.name, "a model needs at least two training subjects, the set has " +
+                                   std::to_string(set.subjects.size()));
+  if (set.measurementSet.measurements.empty())
+    throw InputError(set.name, "the set defines no measurements");
+  const Eigen::Index rows = set.templateMesh.vertices.rows();
+  for (const TrainingSubject& s : set.subjects) {
+    if (s.vertices.rows() != rows)
+      throw InputError(set.name, "subject '" + s.id + "' has " + std::to_string(s.vertices.rows()) +
+                                     " vertices, the template " + std::to_string(rows));
+    if (!s.vertices.allFinite())
+      throw InputError(set.name, "subject '" + s.id + "' has non-finite coordinates");
+  }
+}
+
+// Row i: every measurement of subject i, and each subject's Laplacian energy; in parallel.
+void measureSubjects(const TrainingSet& set, const Measurer& measurer,
+                     const MeshTopology& topology, int threads, const TrainingProgress& progress,
+                     const CancellationToken& cancel, Eigen::MatrixXd& measurements,
+                     Eigen::VectorXd& roughness) {
+  const int n = static_cast<int>(set.subjects.size());
+  measurements.resize(n, measurer.count());
+  roughness.resize(n);
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+  std::atomic<int> next{0}, done{0};
+  const auto work = [&](bool reports) {
+    for (int i = next++; i < n; i = next++) {
+      try {
+        cancel.throwIfCancelled();
+        const Vertices& v = set.subjects[static_cast<std::size_t>(i)].vertices;
+        measurements.row(i) = measurer.measureAll(v).transpose();
+        roughness(i) = laplacianEnergy(topology, v);
+      } catch (...) {
+        errors[static_cast<std::size_t>(i)] = std::current_exception();
+      }
+      ++done;
+      if (reports && progress) progress("measuring", done.load(), n);
+    }
+  };
+  const int count = std::clamp(threads > 0 ? threads : int(std::thread::hardware_concurrency()), 1,
+                               std::max(n, 1));
+  std::vector<std::jthread> workers;
+  for (int t = 1; t < count; ++t)
+    workers.emplace_back(work, false);
+  work(true);
+  workers.clear(); // joins
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  if (progress) progress("measuring", n, n);
+}
+
+} // namespace
+
+Model trainModel(const TrainingSet& set, const TrainingOptions& options,
+                 const TrainingProgress& progress, const CancellationToken& cancel) {
+  checkSubjects(set);
+  const Measurer measurer(set.templateMesh.faces, set.measurementSet);
+  const MeshTopology topology(set.templateMesh.faces, set.templateMesh.vertexCount());
+
+  Model model;
+  model.name = set.name;
+  model.faces = set.templateMesh.faces;
+  model.measurementSet = measurer.set(); // with the up axis normalised
+  Eigen::VectorXd roughness;
+  measureSubjects(set, measurer, topology, options.threads, progress, cancel,
+                  model.trainingMeasurements, roughness);
+  for (Eigen::Index i = 0; i < model.trainingMeasurements.rows(); ++i)
+    for (Eigen::Index j = 0; j < model.trainingMeasurements.cols(); ++j) {
+      const double value = model.trainingMeasurements(i, j);
+      if (!std::isfinite(value) || value <= 0.0)
+        throw InputError(set.name, "measurement '" +
+                                       model.measurementSet.measurements[std::size_t(j)].name +
+                                       "' is " + std::to_string(value) + " on subject '" +
+                                       set.subjects[std::size_t(i)].id +
+                                       "' (it must be finite and positive)");
+    }
+  model.maxTrainingRoughness = roughness.maxCoeff();
+  model.measurementStatistics = measurementStatistics(model.trainingMeasurements);
+
+  std::vector<const Vertices*> shapes;
+  for (const TrainingSubject& s : set.subjects)
+    shapes.push_back(&s.vertices);
+  PrincipalComponents pc;
+  try {
+    pc = principalComponents(shapes, options.varianceShare, cancel);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(set.name, e.what());
+  }
+  if (progress) progress("pca", 1, 1);
+  model.shapeSpace = std::move(pc.space);
+
+  const Eigen::MatrixXd normalised =
+      pc.weights.array().rowwise() / model.shapeSpace.sd.transpose().array();
+  model.featureAnalysis = fitFeatureAnalysis(model.trainingMeasurements, normalised);
+  if (progress) progress("feature analysis", 1, 1);
+  return model;
+}
+
+} // namespace mensura
