@@ -21,15 +21,26 @@ double distanceToSegment(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
   return (a + s * ab - x).norm();
 }
 
-double distanceToChain(const SliceChain& chain, const Vertices& v, const Eigen::Vector3d& x) {
+// Distance from x to the chain, and whether the chain has any length: a vertex exactly on the
+// plane with all its neighbours below gives a loop of crossings that all sit on that vertex.
+struct ChainDistance {
+  double distance = std::numeric_limits<double>::infinity();
+  bool degenerate = true;
+};
+
+ChainDistance distanceToChain(const SliceChain& chain, const Vertices& v,
+                              const Eigen::Vector3d& x) {
+  ChainDistance d;
   const std::size_t n = chain.points.size();
-  if (n == 1) return (chain.points[0].position(v) - x).norm();
-  double best = std::numeric_limits<double>::infinity();
+  if (n == 1) return {(chain.points[0].position(v) - x).norm(), true};
   const std::size_t segments = chain.closed ? n : n - 1;
-  for (std::size_t i = 0; i < segments; ++i)
-    best = std::min(best, distanceToSegment(x, chain.points[i].position(v),
-                                            chain.points[(i + 1) % n].position(v)));
-  return best;
+  for (std::size_t i = 0; i < segments; ++i) {
+    const Eigen::Vector3d a = chain.points[i].position(v);
+    const Eigen::Vector3d b = chain.points[(i + 1) % n].position(v);
+    d.distance = std::min(d.distance, distanceToSegment(x, a, b));
+    if (a != b) d.degenerate = false;
+  }
+  return d;
 }
 
 } // namespace
@@ -41,13 +52,15 @@ CircumferenceHull circumferenceHull(const SliceDomain& domain, const Vertices& v
   hull.chainCount = static_cast<int>(chains.size());
   if (chains.empty()) return hull;
 
-  const SliceChain* chosen = nullptr;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const SliceChain& chain : chains) {
-    const double d = distanceToChain(chain, vertices, near);
-    if (d < nearest) {
-      nearest = d;
-      chosen = &chain;
+  // The chain through `near` (distance 0) or the nearest; a chain of real length before a
+  // degenerate one.
+  const SliceChain* chosen = &chains.front();
+  ChainDistance best = distanceToChain(*chosen, vertices, near);
+  for (std::size_t i = 1; i < chains.size(); ++i) {
+    const ChainDistance d = distanceToChain(chains[i], vertices, near);
+    if (d.degenerate != best.degenerate ? best.degenerate : d.distance < best.distance) {
+      best = d;
+      chosen = &chains[i];
     }
   }
   hull.closedChain = chosen->closed;

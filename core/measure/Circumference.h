@@ -22,7 +22,9 @@ struct CircumferenceHull {
 };
 
 // The hull of the chain of slicePlane(domain, vertices, plane) nearest `near` (distance 0 when
-// the chain passes through it). No chain: an empty hull with perimeter 0. Thread-safe.
+// the chain passes through it). Chains of zero length (the plane touching a vertex whose
+// neighbours are all below) are taken only when there is no other. No chain: an empty hull with
+// perimeter 0. Thread-safe.
 CircumferenceHull circumferenceHull(const SliceDomain& domain, const Vertices& vertices,
                                     const Plane& plane, const Eigen::Vector3d& near);
 

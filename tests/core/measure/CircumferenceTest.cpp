@@ -150,6 +150,22 @@ private slots:
             polygon(n, 80)) < 1e-9);
   }
 
+  void planeTouchingAPeakTakesTheRealLoop() {
+    // The plane through the top pole of a sphere only touches it there (a chain of zero length
+    // at the pole); the cylinder beside it is cut in a real loop.
+    const int n = 16;
+    const TriangleMesh ball = uvSphere(50, 12, 8); // top pole at y = 50
+    const Sliceable scene(merged(ball, translated(cappedCylinder(70, 200, n, 3), {300, -100, 0})));
+    const int pole = ball.vertexCount() - 1;
+    QCOMPARE(scene.mesh.vertices(pole, 1), 50.0);
+    const CircumferenceHull h = scene.at({pole, Eigen::Vector3d::UnitY(), {}}, scene.mesh.vertices);
+    QCOMPARE(h.chainCount, 2);
+    QVERIFY(std::abs(h.perimeter - polygon(n, 70)) < 1e-9);
+    // Alone, the touching point is all there is: perimeter 0, not a crash.
+    const Sliceable alone(ball);
+    QCOMPARE(alone.at({pole, Eigen::Vector3d::UnitY(), {}}, ball.vertices).perimeter, 0.0);
+  }
+
   void gradientMatchesFiniteDifferencesOnAnIrregularMesh() {
     const TriangleMesh body = bodySizedTestMesh(3000);
     const Vertices v = test::perturbed(body.vertices, 3.0, 21);
