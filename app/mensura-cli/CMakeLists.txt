@@ -4,6 +4,7 @@ add_executable(mensura-cli
   CommandLine.cpp
   MeasureCommand.cpp
   BenchCommand.cpp
+  ImportMakeHumanCommand.cpp
   BenchMeasure.cpp
   BenchLoad.cpp
 )

@@ -12,6 +12,7 @@ struct Subcommand {
 
 int runMeasure(int argc, char** argv);
 int runBench(int argc, char** argv);
+int runImportMakeHuman(int argc, char** argv);
 #ifdef MENSURA_CLI_HAS_RENDER
 int runRender(int argc, char** argv);
 #endif
@@ -20,6 +21,8 @@ inline constexpr Subcommand subcommands[] = {
     {"measure", "measure a mesh with a training set's measurements, or one ad-hoc circumference",
      runMeasure},
     {"bench", "time the core: loading, measuring, predicting (medians)", runBench},
+    {"import-makehuman", "write a training set of adults from MakeHuman's CC0 body and targets",
+     runImportMakeHuman},
 #ifdef MENSURA_CLI_HAS_RENDER
     {"render", "render meshes offscreen to a PNG (views side by side; needs an X display)",
      runRender},

@@ -1,0 +1,136 @@
+// mensura-cli import-makehuman: a registered training set from a MakeHuman 1.x data folder
+// (base.obj + targets), with adults sampled per sex, and optionally a report comparing the
+// population's measurements with ANSUR II.
+#include "CommandLine.h"
+#include "Subcommands.h"
+
+#include "core/io/AtomicFile.h"
+#include "core/io/Json.h"
+#include "core/io/TrainingSetFile.h"
+#include "core/population/makehuman/AnsurComparison.h"
+#include "core/population/makehuman/MakeHumanImporter.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+
+namespace mensura::cli {
+namespace {
+
+using namespace mensura::makehuman;
+
+JsonValue reportJson(const std::vector<AnsurComparisonRow>& rows, const JsonValue& run) {
+  JsonValue doc = JsonValue::object();
+  doc.set("run", run);
+  JsonValue& list = doc.set("comparison", JsonValue::array());
+  for (const AnsurComparisonRow& r : rows) {
+    JsonValue row = JsonValue::object();
+    row.set("measurement", r.measurement);
+    row.set("ansurColumn", r.ansurColumn);
+    row.set("sex", toString(r.sex));
+    row.set("n", r.population.count);
+    row.set("mean", r.population.mean);
+    row.set("sd", r.population.sd);
+    row.set("ansurN", r.ansur.count);
+    row.set("ansurMean", r.ansur.mean);
+    row.set("ansurSd", r.ansur.sd);
+    row.set("meanDiffPercent", 100.0 * (r.population.mean / r.ansur.mean - 1.0));
+    row.set("sdDiffPercent", 100.0 * (r.population.sd / r.ansur.sd - 1.0));
+    list.push(std::move(row));
+  }
+  return doc;
+}
+
+} // namespace
+
+int runImportMakeHuman(int argc, char** argv) {
+  CommandLine cl("mensura-cli import-makehuman",
+                 "write a registered training set of adults built from MakeHuman's CC0 hm08 body\n"
+                 "and targets (MakeHuman's macro weighting), with Mensura's measurement set");
+  cl.option("data", "DIR", "MakeHuman 1.x data folder: base.obj and targets/ (.target or .gz)")
+      .option("out", "DIR", "training-set folder to write")
+      .option("subjects", "N", "number of subjects", "100")
+      .option("seed", "S", "random seed (the same seed gives the same set)", "1")
+      .option("sex", "mixed|male|female", "sex of the subjects; mixed alternates", "mixed")
+      .option("format", "ply|obj", "subject and template mesh format", "ply")
+      .flag("no-detail", "macro targets only (no measure/ and regional modifiers)")
+      .option("report", "FILE",
+              "also write the comparison with ANSUR II per sex (.json, else Markdown)")
+      .option("ansur", "DIR", "ANSUR II folder for --report (default: DATA/../ansur2)");
+  if (!cl.parse(argc, argv)) return 0;
+
+  MakeHumanImportOptions options;
+  options.dataDir = cl.required("data");
+  const std::filesystem::path out = cl.required("out");
+  options.subjects = cl.integer("subjects");
+  const double seed = cl.number("seed");
+  if (seed < 0 || seed > 9.0e15 || seed != static_cast<double>(static_cast<long long>(seed)))
+    throw UsageError("--seed must be a whole number from 0 to 9e15");
+  options.seed = static_cast<std::uint64_t>(seed);
+  const std::string sex = cl.text("sex");
+  if (sex == "male")
+    options.sex = Sex::Male;
+  else if (sex == "female")
+    options.sex = Sex::Female;
+  else if (sex != "mixed")
+    throw UsageError("--sex must be mixed, male or female, not '" + sex + "'");
+  options.detailModifiers = !cl.given("no-detail");
+  TrainingSetWriteOptions writeOptions;
+  const std::string format = cl.text("format");
+  if (format == "obj")
+    writeOptions.subjectFormat = MeshFormat::Obj;
+  else if (format != "ply")
+    throw UsageError("--format must be ply or obj, not '" + format + "'");
+  if (options.subjects < 1) throw UsageError("--subjects must be at least 1");
+
+  const auto start = std::chrono::steady_clock::now();
+  MakeHumanImportReport report;
+  const TrainingSet set = importMakeHuman(options, &report);
+  const auto built = std::chrono::steady_clock::now();
+  writeTrainingSet(out, set, writeOptions);
+  const double building = std::chrono::duration<double>(built - start).count();
+  const double writing =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count();
+  std::printf("%s: %d subjects of %d vertices, %zu measurements, %zu landmarks, %zu parts\n"
+              "time: %.2f s (%.2f s base mesh and %d targets, %.2f s morphing and measuring, "
+              "%.2f s writing)\n",
+              out.string().c_str(), options.subjects, set.templateMesh.vertexCount(),
+              set.measurementSet.measurements.size(), set.measurementSet.landmarks.size(),
+              set.measurementSet.parts.size(), building + writing, report.secondsLoading,
+              report.targetsParsed, report.secondsBuilding, writing);
+
+  if (cl.given("report")) {
+    const std::filesystem::path reportFile = cl.text("report");
+    const std::filesystem::path ansurDir =
+        cl.given("ansur") ? std::filesystem::path(cl.text("ansur"))
+                          : options.dataDir.lexically_normal().parent_path() / "ansur2";
+    const std::vector<AnsurComparisonRow> rows =
+        compareWithAnsur(set.measurementSet, report.measurements, report.sexes, ansurDir);
+    JsonValue run = JsonValue::object();
+    run.set("command", "import-makehuman");
+    run.set("data", options.dataDir.string());
+    run.set("out", out.string());
+    run.set("subjects", options.subjects);
+    run.set("seed", static_cast<double>(options.seed));
+    run.set("detailModifiers", options.detailModifiers);
+    run.set("seconds", building + writing);
+    run.set("targetsParsed", report.targetsParsed);
+    if (reportFile.extension() == ".json") {
+      writeJsonFile(reportFile, reportJson(rows, run));
+    } else {
+      char header[512];
+      std::snprintf(header, sizeof header,
+                    "# MakeHuman population vs ANSUR II\n\n%d subjects, seed %llu, %s; %.2f s "
+                    "(%d targets parsed). Set: %s\n\n",
+                    options.subjects, static_cast<unsigned long long>(options.seed),
+                    options.detailModifiers ? "macros and detail modifiers" : "macros only",
+                    building + writing, report.targetsParsed, out.string().c_str());
+      writeFileAtomically(reportFile, std::string(header) + comparisonMarkdown(rows));
+    }
+    std::printf("report: %s\n", reportFile.string().c_str());
+  }
+  return 0;
+}
+
+} // namespace mensura::cli
