@@ -51,8 +51,9 @@ inline MeasurementSet toyMeasurements(const ToyLayout& l) {
                                                       l.at(l.ringAt(1200), s / 4)}),
       toyDefinition("waist", CircumferenceDefinition{l.at(waist, 0), Eigen::Vector3d::UnitY(),
                                                      {}, -1}),
-      toyDefinition("hip", CircumferenceDefinition{l.at(hip, 0), Eigen::Vector3d::UnitY(), {},
-                                                   -1}),
+      // tilted, so the plane cuts edges between vertices
+      toyDefinition("hip", CircumferenceDefinition{l.at(hip, 0), Eigen::Vector3d(0.15, 1, 0.05),
+                                                   {}, -1}),
       toyDefinition("chest_geodesics",
                     CompositeDefinition{{{l.at(chest, 0), l.at(chest, s / 4)},
                                          {l.at(chest, s / 4), l.at(chest, s / 2)},
@@ -96,9 +97,11 @@ inline TrainingSet toyTrainingSet(int subjects, int approxVertices = 3000, unsig
   set.templateMesh = base;
   set.measurementSet = toyMeasurements(toyLayout(approxVertices));
   std::mt19937 rng(seed);
-  for (int s = 0; s < subjects; ++s)
-    set.subjects.push_back(
-        {"s" + std::to_string(s), toySubject(base.vertices, toyCoefficients(rng)), {}});
+  for (int s = 0; s < subjects; ++s) {
+    std::string id = "s"; // (not "s" + ...: GCC 12 warns falsely, bug 105329)
+    id += std::to_string(s);
+    set.subjects.push_back({id, toySubject(base.vertices, toyCoefficients(rng)), {}});
+  }
   return set;
 }
 

@@ -1,0 +1,137 @@
+#include "core/fit/MeasurementEnergy.h"
+
+#include "FitTestSupport.h"
+
+#include <QtTest>
+
+using namespace mensura;
+
+namespace {
+// Linearisations of every toy measurement at the toy mesh, with targets value * factor.
+struct Setup {
+  test::MeasuredToy toy = test::measuredToy();
+  std::vector<Linearisation> lins;
+  std::vector<double> targets;
+  Setup(double factor) {
+    for (int i = 0; i < toy.measurer->count(); ++i) {
+      lins.push_back(toy.measurer->linearise(i, toy.mesh.vertices));
+      targets.push_back(lins.back().value * (factor + 0.01 * i));
+    }
+  }
+};
+} // namespace
+
+class MeasurementEnergyTest : public QObject {
+  Q_OBJECT
+private slots:
+  void zeroAtTheLinearisationWhenTargetsAreMet() {
+    Setup s(1.0);
+    for (std::size_t i = 0; i < s.targets.size(); ++i)
+      s.targets[i] = s.lins[i].value;
+    const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
+    QVERIFY(!e.empty());
+    const double value = e.value(e.gather(s.toy.mesh.vertices));
+    QVERIFY(value < 1e-12); // rounding of (|d|^2 - t^2) only
+  }
+
+  void matchesThePapersFormulaTermByTerm() {
+    Setup s(1.02);
+    const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
+    const Vertices& v = s.toy.mesh.vertices;
+    double expected = 0.0;
+    for (std::size_t m = 0; m < s.lins.size(); ++m) {
+      const Linearisation& lin = s.lins[m];
+      for (const Segment& seg : lin.segments) {
+        const double lt = s.targets[m] * lin.segmentLength(seg, v) / lin.value; // l_t(e)
+        const Eigen::Vector3d d = seg.to.position(v) - seg.from.position(v);
+        const double sq = lin.axis ? std::pow(lin.axis->dot(d), 2) : d.squaredNorm();
+        expected += std::pow(sq - lt * lt, 2);
+      }
+    }
+    const double value = e.value(e.gather(v));
+    QVERIFY(std::abs(value - expected) < 1e-10 * expected);
+  }
+
+  void everyKindIsInTheEnergy() {
+    Setup s(1.0);
+    const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
+    std::vector<int> termsPerMeasurement(s.lins.size(), 0);
+    bool interpolated = false, projected = false;
+    for (const MeasurementEnergy::Term& t : e.terms()) {
+      ++termsPerMeasurement[std::size_t(t.measurement)];
+      interpolated |= t.weight[0] != 0.0 && t.weight[1] != 0.0; // a hull point inside an edge
+      projected |= t.alongAxis;
+    }
+    for (std::size_t m = 0; m < s.lins.size(); ++m)
+      QCOMPARE(termsPerMeasurement[m], int(s.lins[m].segments.size()));
+    QVERIFY(interpolated);
+    QVERIFY(projected);
+  }
+
+  void gradientAgreesWithFiniteDifferences() {
+    Setup s(1.03);
+    const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
+    Vertices p = e.gather(s.toy.mesh.vertices);
+    std::mt19937 rng(1);
+    std::normal_distribution<double> normal(0.0, 0.5);
+    for (Eigen::Index i = 0; i < p.size(); ++i)
+      p.data()[i] += normal(rng); // away from the linearisation point
+    Vertices analytic;
+    e.value(p, analytic);
+    const Vertices numeric =
+        test::numericGradient([&](const Vertices& x) { return e.value(x); }, p, 1e-4);
+    QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-6,
+             qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
+  }
+
+  void residualsAndTheirGradients() {
+    Setup s(0.97);
+    const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
+    const Vertices p = e.gather(s.toy.mesh.vertices);
+    std::vector<MeasurementEnergy::Residual> r;
+    e.residuals(p, r);
+    QCOMPARE(r.size(), e.terms().size());
+    double sum = 0.0;
+    for (const auto& x : r)
+      sum += x.value * x.value;
+    QVERIFY(std::abs(sum - e.value(p)) < 1e-12 * sum);
+    // dr/dd against differences of d for a few terms, including a height and a hull segment.
+    for (std::size_t t = 0; t < e.terms().size(); t += 17) {
+      const MeasurementEnergy::Term& term = e.terms()[t];
+      const Eigen::Vector3d d = e.difference(term, p);
+      for (int c = 0; c < 3; ++c) {
+        Eigen::Vector3d up = d, down = d;
+        up(c) += 1e-4;
+        down(c) -= 1e-4;
+        const auto res = [&](const Eigen::Vector3d& x) {
+          return (term.alongAxis ? std::pow(term.axis.dot(x), 2) : x.squaredNorm()) -
+                 term.targetSquared;
+        };
+        QVERIFY(std::abs((res(up) - res(down)) / 2e-4 - r[t].dd(c)) < 1e-6 * (1 + d.norm()));
+      }
+    }
+  }
+
+  void gatherAndScatterUseTheTouchedVertices() {
+    Setup s(1.0);
+    const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
+    QVERIFY(std::is_sorted(e.vertices().begin(), e.vertices().end()));
+    QVERIFY(e.vertexCount() < s.toy.mesh.vertexCount() / 2);
+    const Vertices compact = e.gather(s.toy.mesh.vertices);
+    Vertices mesh = Vertices::Zero(s.toy.mesh.vertexCount(), 3);
+    e.scatterAdd(compact, mesh);
+    for (int i = 0; i < e.vertexCount(); ++i)
+      QVERIFY(mesh.row(e.vertices()[std::size_t(i)]) == s.toy.mesh.vertices.row(e.vertices()[std::size_t(i)]));
+    QCOMPARE(mesh.rowwise().norm().cwiseSign().sum(), double(e.vertexCount()));
+  }
+
+  void emptyAndZeroLengthMeasurementsContributeNothing() {
+    const MeasurementEnergy empty({Linearisation{}}, {100.0}, Vertices::Zero(3, 3));
+    QVERIFY(empty.empty());
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             MeasurementEnergy({Linearisation{}}, {}, Vertices::Zero(3, 3)));
+  }
+};
+
+QTEST_APPLESS_MAIN(MeasurementEnergyTest)
+#include "MeasurementEnergyTest.moc"

@@ -1,0 +1,126 @@
+#include "core/fit/ShapeSpaceFit.h"
+
+#include "FitTestSupport.h"
+#include "core/model/ShapeSpace.h"
+
+#include <QtTest>
+
+using namespace mensura;
+
+namespace {
+// A shape space spanned exactly by three known linear modes (stretch, girth, a waist bulge)
+// around the toy mesh, so a target made of those modes is reachable and unique.
+struct KnownSpace {
+  TriangleMesh base = bodySizedTestMesh(1500);
+  std::vector<Vertices> modes;
+  ShapeSpace space;
+  KnownSpace() {
+    Vertices stretch = Vertices::Zero(base.vertexCount(), 3), girth = stretch, bulge = stretch;
+    for (int i = 0; i < base.vertexCount(); ++i) {
+      const double x = base.vertices(i, 0), y = base.vertices(i, 1), z = base.vertices(i, 2);
+      stretch(i, 1) = 0.05 * y;
+      girth.row(i) << 0.05 * x, 0.0, 0.05 * z;
+      const double b = 0.06 * std::exp(-std::pow((y - 1000.0) / 150.0, 2));
+      bulge.row(i) << b * x, 0.0, b * z;
+    }
+    modes = {stretch, girth, bulge};
+    std::mt19937 rng(5);
+    std::normal_distribution<double> normal;
+    std::vector<Vertices> shapes;
+    for (int s = 0; s < 12; ++s)
+      shapes.push_back(shapeWith({normal(rng), normal(rng), normal(rng)}));
+    std::vector<const Vertices*> p;
+    for (const Vertices& v : shapes)
+      p.push_back(&v);
+    space = principalComponents(p).space;
+  }
+  Vertices shapeWith(const std::array<double, 3>& c) const {
+    Vertices v = base.vertices;
+    for (int m = 0; m < 3; ++m)
+      v += c[std::size_t(m)] * modes[std::size_t(m)];
+    return v;
+  }
+};
+
+Vertices shapeOf(const ShapeSpace& space, const Eigen::VectorXd& z) {
+  return shapeFromWeights(space, z.cwiseProduct(space.sd));
+}
+} // namespace
+
+class ShapeSpaceFitTest : public QObject {
+  Q_OBJECT
+private slots:
+  void gradientAgreesWithFiniteDifferences() {
+    const KnownSpace k;
+    const test::ToyLayout layout = test::toyLayout(1500);
+    const Measurer measurer(k.base.faces, test::toyMeasurements(layout));
+    const Vertices at = shapeOf(k.space, Eigen::VectorXd::Zero(k.space.sd.size()));
+    std::vector<Linearisation> lins;
+    std::vector<double> targets;
+    for (int i = 0; i < measurer.count(); ++i) {
+      lins.push_back(measurer.linearise(i, at));
+      targets.push_back(lins.back().value * 1.02);
+    }
+    const MeasurementEnergy energy(lins, targets, at);
+    const ShapeSpaceFit fit(k.space, energy);
+    Eigen::VectorXd z(k.space.sd.size());
+    z << 0.3, -0.7, 0.2;
+    Eigen::VectorXd analytic;
+    fit.energy(z, analytic);
+    Eigen::VectorXd numeric(z.size());
+    for (Eigen::Index i = 0; i < z.size(); ++i) {
+      Eigen::VectorXd up = z, down = z;
+      up(i) += 1e-6;
+      down(i) -= 1e-6;
+      numeric(i) = (fit.energy(up) - fit.energy(down)) / 2e-6;
+    }
+    QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-6,
+             qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
+    // positions() are the shape's rows at the touched vertices
+    const Vertices full = shapeOf(k.space, z);
+    QVERIFY((fit.positions(z) - energy.gather(full)).cwiseAbs().maxCoeff() < 1e-9);
+  }
+
+  void findsTheKnownShapeFromItsMeasurements() {
+    const KnownSpace k;
+    const test::ToyLayout layout = test::toyLayout(1500);
+    MeasurementSet set = test::toyMeasurements(layout);
+    // stature, waist and hip pin the three modes down
+    std::erase_if(set.measurements, [](const MeasurementDefinition& m) {
+      return m.name != "stature" && m.name != "waist" && m.name != "hip";
+    });
+    const Measurer measurer(k.base.faces, set);
+    const Vertices target = k.shapeWith({1.0, -0.5, 0.8});
+    const Eigen::VectorXd goal = measurer.measureAll(target);
+
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(k.space.sd.size()); // start at the mean
+    TerminationCriteria criteria;
+    criteria.maxIterations = 200;
+    for (int r = 0; r < 5; ++r) { // relinearise, as the predictor does s times
+      const Vertices at = shapeOf(k.space, z);
+      std::vector<Linearisation> lins;
+      for (int i = 0; i < measurer.count(); ++i)
+        lins.push_back(measurer.linearise(i, at));
+      const MeasurementEnergy energy(lins, {goal.data(), goal.data() + goal.size()}, at);
+      ShapeSpaceFit(k.space, energy).minimise(z, criteria);
+    }
+    const Vertices found = shapeOf(k.space, z);
+    const Eigen::VectorXd achieved = measurer.measureAll(found);
+    QVERIFY2((achieved - goal).cwiseAbs().maxCoeff() < 0.05,
+             qPrintable(QString::number((achieved - goal).cwiseAbs().maxCoeff())));
+    QVERIFY2((found - target).rowwise().norm().maxCoeff() < 1.0,
+             qPrintable(QString::number((found - target).rowwise().norm().maxCoeff())));
+  }
+
+  void nothingToFitIsANoOp() {
+    const KnownSpace k;
+    const MeasurementEnergy none;
+    Eigen::VectorXd z = Eigen::VectorXd::Constant(k.space.sd.size(), 0.5);
+    const MinimiserReport r = ShapeSpaceFit(k.space, none).minimise(z, {});
+    QCOMPARE(r.iterations, 0);
+    QCOMPARE(z(0), 0.5);
+  }
+};
+
+QTEST_APPLESS_MAIN(ShapeSpaceFitTest)
+#include "ShapeSpaceFitTest.moc"
