@@ -1,0 +1,65 @@
+# Fuzzing the input readers (issue 8). Two builds use this folder:
+#  - `--preset fuzz` (MENSURA_FUZZ=ON, clang): one libFuzzer executable fuzz-<name> per target,
+#    with ASan and UBSan, all built by the target `fuzzers` and run by tools/fuzz.sh;
+#  - the normal test build: FuzzReplayTest feeds every seed file and every regression input in
+#    corpus/<name>/ to its target without libFuzzer, so fixed defects stay fixed under gcc.
+# The seed folders of each target are listed once, here, and written to
+# ${CMAKE_CURRENT_BINARY_DIR}/seeds/<name>.txt (one folder a line) for the script and the test.
+
+set(fuzz_data "${PROJECT_SOURCE_DIR}/tests/data")
+set(fuzz_sources "")
+
+if(MENSURA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MENSURA_FUZZ needs clang (libFuzzer): configure with --preset fuzz")
+  endif()
+  # Coverage instrumentation and the sanitizers for the code under test, with assertions on
+  # (the preset is RelWithDebInfo, which defines NDEBUG) and bounds-checked standard containers.
+  set(fuzz_checks -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                  -fno-omit-frame-pointer -UNDEBUG -D_GLIBCXX_ASSERTIONS)
+  target_compile_options(mensura_core PRIVATE -fsanitize=fuzzer-no-link ${fuzz_checks})
+  target_link_options(mensura_core INTERFACE -fsanitize=address,undefined)
+
+  add_library(mensura_fuzz_support STATIC FuzzSupport.cpp)
+  target_link_libraries(mensura_fuzz_support PUBLIC mensura_core PRIVATE mensura_warnings)
+  target_include_directories(mensura_fuzz_support PUBLIC "${PROJECT_SOURCE_DIR}")
+  target_compile_options(mensura_fuzz_support PRIVATE -fsanitize=fuzzer-no-link ${fuzz_checks})
+  add_custom_target(fuzzers)
+endif()
+
+# mensura_add_fuzz_target(<name> SOURCE <file> SEEDS <folders under tests/data...>)
+# corpus/<name>/ (regression inputs) is always a seed folder too; dict/<name>.dict, if present,
+# is the libFuzzer dictionary.
+function(mensura_add_fuzz_target name)
+  cmake_parse_arguments(ARG "" "SOURCE" "SEEDS" ${ARGN})
+  list(TRANSFORM ARG_SEEDS PREPEND "${fuzz_data}/")
+  list(APPEND ARG_SEEDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
+  list(JOIN ARG_SEEDS "\n" lines)
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/seeds/${name}.txt" "${lines}\n")
+  set(fuzz_sources ${fuzz_sources} ${ARG_SOURCE} PARENT_SCOPE)
+
+  if(MENSURA_FUZZ)
+    add_executable(fuzz-${name} ${ARG_SOURCE})
+    target_link_libraries(fuzz-${name} PRIVATE mensura_fuzz_support mensura_warnings)
+    target_compile_definitions(fuzz-${name} PRIVATE MENSURA_LIBFUZZER
+                                                    MENSURA_TEST_DATA_DIR="${fuzz_data}")
+    target_compile_options(fuzz-${name} PRIVATE -fsanitize=fuzzer ${fuzz_checks})
+    target_link_options(fuzz-${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    add_dependencies(fuzzers fuzz-${name})
+  endif()
+endfunction()
+
+mensura_add_fuzz_target(obj SOURCE FuzzObj.cpp SEEDS mesh sets)
+mensura_add_fuzz_target(ply SOURCE FuzzPly.cpp SEEDS mesh sets)
+mensura_add_fuzz_target(off-stl SOURCE FuzzOffStl.cpp SEEDS mesh)
+mensura_add_fuzz_target(manifest SOURCE FuzzTrainingSetManifest.cpp SEEDS sets)
+mensura_add_fuzz_target(json SOURCE FuzzJson.cpp SEEDS sets)
+mensura_add_fuzz_target(csv SOURCE FuzzCsv.cpp SEEDS)
+
+if(COMMAND mensura_add_test)
+  mensura_add_test(FuzzReplayTest
+    SOURCES FuzzReplayTest.cpp FuzzSupport.cpp ${fuzz_sources})
+  target_compile_definitions(FuzzReplayTest PRIVATE
+    MENSURA_FUZZ_SEED_LISTS="${CMAKE_CURRENT_BINARY_DIR}/seeds"
+    MENSURA_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+endif()
