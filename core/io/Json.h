@@ -42,30 +42,25 @@ public:
   using Object = std::vector<JsonMember>; // in insertion order; keys are unique
 
   JsonValue() = default; // null
-  JsonValue(std::nullptr_t) {}
-  JsonValue(bool b) : data_(b) {}
-  JsonValue(double d) : data_(d) {}
-  JsonValue(int i) : data_(static_cast<double>(i)) {}
-  JsonValue(long i) : data_(static_cast<double>(i)) {}
-  JsonValue(long long i) : data_(static_cast<double>(i)) {}
-  JsonValue(unsigned i) : data_(static_cast<double>(i)) {}
-  JsonValue(unsigned long i) : data_(static_cast<double>(i)) {}
-  JsonValue(unsigned long long i) : data_(static_cast<double>(i)) {}
-  JsonValue(const char* s) : data_(std::string(s)) {}
-  JsonValue(std::string s) : data_(std::move(s)) {}
-  JsonValue(std::string_view s) : data_(std::string(s)) {}
-  JsonValue(Array a) : data_(std::move(a)) {}
+  JsonValue(std::nullptr_t);
+  JsonValue(bool b);
+  JsonValue(double d);
+  JsonValue(int i);
+  JsonValue(long i);
+  JsonValue(long long i);
+  JsonValue(unsigned i);
+  JsonValue(unsigned long i);
+  JsonValue(unsigned long long i);
+  JsonValue(const char* s);
+  JsonValue(std::string s);
+  JsonValue(std::string_view s);
+  JsonValue(Array a);
   JsonValue(Object o);
 
   static JsonValue array(std::initializer_list<JsonValue> elements = {});
   static JsonValue object(); // use set() to add members
   // A number array from any range of arithmetic values: JsonValue::numbers(vector3).
-  template <typename Range> static JsonValue numbers(const Range& values) {
-    Array a;
-    for (const auto& v : values)
-      a.emplace_back(static_cast<double>(v));
-    return JsonValue(std::move(a));
-  }
+  template <typename Range> static JsonValue numbers(const Range& values);
 
   Type type() const { return static_cast<Type>(data_.index()); }
   bool isNull() const { return type() == Type::Null; }
@@ -111,6 +106,28 @@ struct JsonMember {
   JsonValue value;
   friend bool operator==(const JsonMember&, const JsonMember&) = default;
 };
+
+// Defined here, where JsonMember is complete: clang (with libstdc++ 12) instantiates the
+// variant's destructor in a constructor body, which needs the complete Object type.
+inline JsonValue::JsonValue(std::nullptr_t) {}
+inline JsonValue::JsonValue(bool b) : data_(b) {}
+inline JsonValue::JsonValue(double d) : data_(d) {}
+inline JsonValue::JsonValue(int i) : data_(static_cast<double>(i)) {}
+inline JsonValue::JsonValue(long i) : data_(static_cast<double>(i)) {}
+inline JsonValue::JsonValue(long long i) : data_(static_cast<double>(i)) {}
+inline JsonValue::JsonValue(unsigned i) : data_(static_cast<double>(i)) {}
+inline JsonValue::JsonValue(unsigned long i) : data_(static_cast<double>(i)) {}
+inline JsonValue::JsonValue(unsigned long long i) : data_(static_cast<double>(i)) {}
+inline JsonValue::JsonValue(const char* s) : data_(std::string(s)) {}
+inline JsonValue::JsonValue(std::string s) : data_(std::move(s)) {}
+inline JsonValue::JsonValue(std::string_view s) : data_(std::string(s)) {}
+inline JsonValue::JsonValue(Array a) : data_(std::move(a)) {}
+template <typename Range> JsonValue JsonValue::numbers(const Range& values) {
+  Array a;
+  for (const auto& v : values)
+    a.emplace_back(static_cast<double>(v));
+  return JsonValue(std::move(a));
+}
 
 const char* toString(JsonValue::Type type); // "null", "a boolean", "a number", ... for messages
 
