@@ -16,6 +16,11 @@ struct Limits {
   std::size_t maxLandmarks = 10'000;
   std::size_t maxJsonDepth = 64;
   std::size_t maxJsonBytes = std::size_t{256} << 20; // 256 MiB per JSON file (manifests, designs)
+  // Values (numbers, strings, arrays, objects...) per JSON file: each costs ~50-100 bytes in the
+  // tree, so bytes alone would let 256 MiB of "[0,0,..." grow to ~9 GB before any check.
+  std::size_t maxJsonValues = 2'000'000;
+  // Cells per CSV table (each is a std::string of 32 bytes or more): ANSUR II has 0.7 million.
+  std::size_t maxTableCells = 10'000'000;
   std::size_t maxBodyParts = 1'000;
 };
 

@@ -76,7 +76,8 @@ bool equalsIgnoringCase(std::string_view a, std::string_view b) {
 // Splits the text into records of cells, following RFC 4180 quoting.
 class CsvScanner {
 public:
-  CsvScanner(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+  CsvScanner(std::string_view text, const std::string& source, std::size_t maxCells)
+      : text_(text), source_(source), maxCells_(maxCells) {}
 
   bool atEnd() const { return pos_ >= text_.size(); }
   long line() const { return line_; }
@@ -85,6 +86,11 @@ public:
   std::vector<std::string> record() {
     std::vector<std::string> cells;
     for (;;) {
+      if (++cellCount_ > maxCells_)
+        throw InputError(source_,
+                         "has more than " + std::to_string(maxCells_) +
+                             " cells, the limit for a table",
+                         line_);
       cells.push_back(cell());
       if (atEnd()) return cells;
       const char c = text_[pos_];
@@ -137,6 +143,8 @@ private:
 
   std::string_view text_;
   const std::string& source_;
+  std::size_t maxCells_;
+  std::size_t cellCount_ = 0; // cells read so far, blank lines included
   std::size_t pos_ = 0;
   long line_ = 1;
 };
@@ -160,7 +168,7 @@ CsvTable CsvTable::parse(std::string_view text, std::string source, const Limits
 
   CsvTable table;
   table.source_ = std::move(source);
-  CsvScanner scanner(text, table.source_);
+  CsvScanner scanner(text, table.source_, limits.maxTableCells);
   while (!scanner.atEnd() && table.header_.empty()) {
     std::vector<std::string> record = scanner.record();
     if (!isBlank(record)) table.header_ = std::move(record);

@@ -25,7 +25,7 @@ class CsvTable {
 public:
   // text:   in, the whole file (a leading UTF-8 byte order mark is skipped)
   // source: in, the name used in messages, usually the path
-  // limits: in, maxFileBytes bounds the text
+  // limits: in, maxFileBytes bounds the text, maxTableCells the cells (blank lines count one)
   // Throws InputError for an empty text, a row whose cell count differs from the header's, an
   // unterminated quote, a quote inside an unquoted cell, or an empty or repeated column name.
   static CsvTable parse(std::string_view text, std::string source,

@@ -174,6 +174,9 @@ private:
   JsonValue parseValue(std::size_t depth) {
     skipWhitespace();
     if (atEnd()) fail("ended early, expected a value");
+    if (++valueCount_ > limits_.maxJsonValues)
+      fail("has more than " + std::to_string(limits_.maxJsonValues) +
+           " values, the limit for a JSON file");
     const long line = line_;
     JsonValue value;
     switch (peek()) {
@@ -484,6 +487,7 @@ private:
   const Limits& limits_;
   std::size_t pos_ = 0;
   long line_ = 1;
+  std::size_t valueCount_ = 0; // values begun so far, against limits_.maxJsonValues
 };
 
 JsonDocument parseJson(std::string_view text, std::string source, const Limits& limits) {

@@ -222,12 +222,16 @@ MeasurementSet parseMeasurementSet(const JsonDocument& doc, std::optional<Topolo
                   std::to_string(limits.maxBodyParts));
     const std::size_t faceCount = topology ? static_cast<std::size_t>(topology->faceCount)
                                            : std::min<std::size_t>(limits.maxFaces, INT32_MAX);
-    std::size_t budget = limits.maxFaces; // all parts together
+    std::size_t total = 0; // faces of all parts together, also bounded by maxFaces
     for (const auto& [name, faces] : parts->members()) {
       if (name.empty()) faces.fail("is a body part without a name");
-      BodyPart part{name, indexRangesFromJson(faces, faceCount, budget, "faces of the template")};
+      BodyPart part{name,
+                    indexRangesFromJson(faces, faceCount, limits.maxFaces, "faces of the template")};
       if (part.faces.empty()) faces.fail("is a body part without faces");
-      budget -= part.faces.size();
+      total += part.faces.size();
+      if (total > limits.maxFaces)
+        faces.fail("takes the faces of all body parts past the limit of " +
+                   std::to_string(limits.maxFaces));
       set.parts.push_back(std::move(part));
     }
   }
