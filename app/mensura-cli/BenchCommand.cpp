@@ -11,6 +11,7 @@ namespace mensura::cli {
 
 int runBenchMeasure(int argc, char** argv); // BenchMeasure.cpp
 int runBenchLoad(int argc, char** argv);    // BenchLoad.cpp
+int runBenchMeshIo(int argc, char** argv);  // BenchMeshIo.cpp
 
 namespace {
 struct Suite {
@@ -22,6 +23,7 @@ struct Suite {
 constexpr Suite suites[] = {
     {"load", "load a registered training set (300 x 30k synthetic by default)", runBenchLoad},
     {"measure", "measureAll, linearise and gradient per measurement kind", runBenchMeasure},
+    {"mesh-io", "read and write OBJ/PLY: file, parse, validate, encode, atomic write", runBenchMeshIo},
 };
 } // namespace
 

@@ -7,6 +7,7 @@ add_executable(mensura-cli
   ImportMakeHumanCommand.cpp
   BenchMeasure.cpp
   BenchLoad.cpp
+  BenchMeshIo.cpp
 )
 target_link_libraries(mensura-cli PRIVATE mensura_core mensura_warnings)
 if(TARGET mensura_render) # not in GUI-less builds (the fuzz preset)

@@ -4,6 +4,7 @@
 #include "core/mesh/MeshValidation.h"
 
 #include <algorithm>
+#include <climits>
 
 namespace mensura {
 
@@ -24,10 +25,31 @@ void MeshBuilder::checkCounts(std::size_t vertices, std::size_t polygons) const 
 
 void MeshBuilder::reserve(std::size_t vertices, std::size_t polygons) {
   checkCounts(vertices, polygons);
-  coordinates_.reserve(3 * vertices);
-  triangles_.reserve(3 * polygons);
+  if (vertices > static_cast<std::size_t>(vertices_.rows()))
+    vertices_.conservativeResize(static_cast<Eigen::Index>(vertices), 3);
+  if (polygons > static_cast<std::size_t>(faces_.rows()))
+    faces_.conservativeResize(static_cast<Eigen::Index>(polygons), 3);
   sourcePolygon_.reserve(polygons);
   if (textLocations_) polygonPlaces_.reserve(polygons);
+}
+
+void MeshBuilder::growVertices() {
+  const std::size_t limit = std::min<std::size_t>(options_.limits.maxVertices, INT_MAX);
+  if (vertexCount_ >= limit)
+    fail("too large: more than " + std::to_string(limit) + " vertices, limit " +
+         std::to_string(limit));
+  const std::size_t grown = std::min(limit, std::max<std::size_t>(64, 2 * vertexCount_));
+  vertices_.conservativeResize(static_cast<Eigen::Index>(grown), 3);
+}
+
+void MeshBuilder::growFaces(std::size_t needed) {
+  const std::size_t limit = std::min<std::size_t>(options_.limits.maxFaces, INT_MAX);
+  if (needed > limit)
+    fail("too large: more than " + std::to_string(limit) + " faces, limit " +
+         std::to_string(limit));
+  const std::size_t grown =
+      std::min(limit, std::max<std::size_t>({64, 2 * triangleCount_, needed}));
+  faces_.conservativeResize(static_cast<Eigen::Index>(grown), 3);
 }
 
 void MeshBuilder::fail(const std::string& reason, std::optional<long> place) const {
@@ -40,34 +62,32 @@ void MeshBuilder::nonFiniteVertex(long place) const {
   fail("vertex " + std::to_string(place) + " has a NaN or infinite coordinate");
 }
 
-void MeshBuilder::tooManyVertices() const {
-  fail("too large: more than " + std::to_string(options_.limits.maxVertices) + " vertices, limit " +
-       std::to_string(options_.limits.maxVertices));
-}
-
 void MeshBuilder::failAtPolygon(std::size_t polygon, const std::string& what) const {
-  if (textLocations_) fail("face " + what, polygonPlaces_[polygon]);
+  if (textLocations_) fail("face " + what, static_cast<long>(polygonPlaces_[polygon]));
   fail("face " + std::to_string(polygon) + " " + what);
 }
 
+void MeshBuilder::repeatedCorner(std::size_t polygon, int vertex) const {
+  failAtPolygon(polygon, "is degenerate: it uses vertex " + vertexName(vertex) + " more than once");
+}
+
 void MeshBuilder::addPolygon(const int* corners, std::size_t count, long place, int group) {
+  if (count == 3) {
+    addTriangle(corners[0], corners[1], corners[2], place, group);
+    return;
+  }
   const std::size_t polygon = polygonCount_;
-  if (textLocations_) polygonPlaces_.push_back(place);
+  if (textLocations_) polygonPlaces_.push_back(static_cast<std::uint32_t>(place));
   ++polygonCount_;
   if (count < 3)
     failAtPolygon(polygon, "has " + std::to_string(count) + (count == 1 ? " vertex" : " vertices") +
                                "; a face needs at least three");
-  if (triangles_.size() / 3 + (count - 2) > options_.limits.maxFaces)
-    fail("too large: more than " + std::to_string(options_.limits.maxFaces) + " faces, limit " +
-         std::to_string(options_.limits.maxFaces));
 
   // A repeated corner makes a degenerate polygon (and degenerate or overlapping triangles).
   if (count <= 16) {
     for (std::size_t i = 0; i < count; ++i)
       for (std::size_t j = i + 1; j < count; ++j)
-        if (corners[i] == corners[j])
-          failAtPolygon(polygon, "is degenerate: it uses vertex " + vertexName(corners[i]) +
-                                     " more than once");
+        if (corners[i] == corners[j]) repeatedCorner(polygon, corners[i]);
   } else {
     scratch_.assign(corners, corners + count);
     std::sort(scratch_.begin(), scratch_.end());
@@ -80,8 +100,13 @@ void MeshBuilder::addPolygon(const int* corners, std::size_t count, long place, 
   // Fan from the first corner: fine for convex polygons, and deterministic by topology alone,
   // so every subject of a registered set gets the same triangles.
   if (count > 3) ++polygonsTriangulated_;
+  const std::size_t needed = triangleCount_ + count - 2;
+  if (needed > static_cast<std::size_t>(faces_.rows())) growFaces(needed);
   for (std::size_t k = 1; k + 1 < count; ++k) {
-    triangles_.insert(triangles_.end(), {corners[0], corners[k], corners[k + 1]});
+    int* row = faces_.data() + 3 * triangleCount_++;
+    row[0] = corners[0];
+    row[1] = corners[k];
+    row[2] = corners[k + 1];
     sourcePolygon_.push_back(static_cast<int>(polygon));
     if (group >= 0) triangleGroups_.push_back(group);
   }
@@ -89,73 +114,69 @@ void MeshBuilder::addPolygon(const int* corners, std::size_t count, long place, 
 
 MeshContents MeshBuilder::finish(VertexColors colors) {
   if (vertexCount_ == 0) fail("no vertices: not a mesh");
-  if (triangles_.empty()) fail("no faces: a point cloud, not a surface mesh");
+  if (triangleCount_ == 0) fail("no faces: a point cloud, not a surface mesh");
   const int n = static_cast<int>(vertexCount_);
-  const std::size_t triangleCount = triangles_.size() / 3;
-
-  // Range first, so the message can quote the index as written in the file.
-  for (std::size_t t = 0; t < triangleCount; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int index = triangles_[3 * t + static_cast<std::size_t>(k)];
-      if (index < 0 || index >= n)
-        failAtPolygon(static_cast<std::size_t>(sourcePolygon_[t]),
-                      "refers to vertex " + vertexName(index) + ", but there are only " +
-                          std::to_string(n) + " vertices");
-    }
 
   MeshContents contents;
-  contents.mesh.vertices = Eigen::Map<const Vertices>(coordinates_.data(), n, 3);
-  contents.mesh.faces =
-      Eigen::Map<const Faces>(triangles_.data(), static_cast<Eigen::Index>(triangleCount), 3);
-  std::vector<double>().swap(coordinates_);
-  std::vector<int>().swap(triangles_);
+  if (vertices_.rows() != n) vertices_.conservativeResize(n, 3);
+  if (faces_.rows() != static_cast<Eigen::Index>(triangleCount_))
+    faces_.conservativeResize(static_cast<Eigen::Index>(triangleCount_), 3);
+  contents.mesh.vertices = std::move(vertices_);
+  contents.mesh.faces = std::move(faces_);
 
-  const MeshValidation validation = validateMesh(contents.mesh.vertices, contents.mesh.faces, 1);
+  const auto polygonOf = [&](int triangle) {
+    return static_cast<std::size_t>(sourcePolygon_[static_cast<std::size_t>(triangle)]);
+  };
+  const Faces* known = options_.validatedFaces;
+  const bool topology =
+      !known || known->rows() != contents.mesh.faces.rows() || *known != contents.mesh.faces;
+  const MeshValidation validation =
+      validateMesh(contents.mesh.vertices, contents.mesh.faces, 1, topology);
   if (!validation.valid()) {
     const MeshDefect& defect = validation.defects.front();
-    const std::size_t polygon =
-        static_cast<std::size_t>(sourcePolygon_[static_cast<std::size_t>(defect.element)]);
-    if (defect.kind == MeshDefect::Kind::DuplicateFace) {
-      const std::size_t original =
-          static_cast<std::size_t>(sourcePolygon_[static_cast<std::size_t>(defect.other)]);
+    if (defect.kind == MeshDefect::Kind::NonFiniteVertex) // caught in addVertex; kept for safety
+      fail(defect.describe(n));
+    const std::size_t polygon = polygonOf(defect.element);
+    switch (defect.kind) {
+    case MeshDefect::Kind::IndexOutOfRange:
+      failAtPolygon(polygon, "refers to vertex " + vertexName(defect.other) +
+                                 ", but there are only " + std::to_string(n) + " vertices");
+    case MeshDefect::Kind::DuplicateFace: {
+      const std::size_t original = polygonOf(defect.other);
       failAtPolygon(polygon,
                     textLocations_
                         ? "duplicates the face on line " +
                               std::to_string(polygonPlaces_[original]) + " (same three vertices)"
                         : "duplicates face " + std::to_string(original) + " (same three vertices)");
     }
-    failAtPolygon(polygon, defect.describe(n)); // not reached: checked while adding
+    default:
+      failAtPolygon(polygon, defect.describe(n)); // repeats are caught in addPolygon
+    }
   }
 
   MeshReadReport& report = contents.report;
   report.polygonsTriangulated = polygonsTriangulated_;
+  report.topologyChecked = topology;
   report.nonManifoldEdges = validation.nonManifoldEdges;
   report.boundaryEdges = validation.boundaryEdges;
   report.inconsistentEdges = validation.inconsistentEdges;
+  report.unusedVertices = validation.unusedVertices;
   if (!validation.nonManifoldEdges.empty()) {
     const auto& edge = validation.nonManifoldEdges.front();
     const std::string what = std::to_string(validation.nonManifoldEdges.size()) +
                              " non-manifold edge(s), used by more than two faces; the first " +
                              "joins vertices " + vertexName(edge[0]) + " and " +
                              vertexName(edge[1]);
-    if (options_.requireManifold) {
-      const int face = validation.nonManifoldEdgeFaces.front();
-      failAtPolygon(static_cast<std::size_t>(sourcePolygon_[static_cast<std::size_t>(face)]),
+    if (options_.requireManifold)
+      failAtPolygon(polygonOf(validation.nonManifoldEdgeFaces.front()),
                     "makes the mesh non-manifold: " + what);
-    }
     report.warnings.push_back(what);
   }
   if (validation.inconsistentEdges > 0)
     report.warnings.push_back(std::to_string(validation.inconsistentEdges) +
                               " edge(s) where neighbouring faces disagree on orientation");
-
-  std::vector<bool> used(vertexCount_, false);
-  for (Eigen::Index t = 0; t < contents.mesh.faces.rows(); ++t)
-    for (int k = 0; k < 3; ++k)
-      used[static_cast<std::size_t>(contents.mesh.faces(t, k))] = true;
-  report.unusedVertices = static_cast<int>(std::count(used.begin(), used.end(), false));
-  if (report.unusedVertices > 0)
-    report.warnings.push_back(std::to_string(report.unusedVertices) +
+  if (validation.unusedVertices > 0)
+    report.warnings.push_back(std::to_string(validation.unusedVertices) +
                               " vertex(es) not used by any face");
 
   if (colors.rows() != 0 && colors.rows() != n)

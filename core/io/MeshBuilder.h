@@ -6,6 +6,7 @@
 #include "core/io/MeshContents.h"
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,14 +30,30 @@ public:
   // place: in, line or element index, for messages
   void addVertex(double x, double y, double z, long place) {
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) nonFiniteVertex(place);
-    if (vertexCount_ >= options_.limits.maxVertices) tooManyVertices();
-    coordinates_.insert(coordinates_.end(), {x, y, z});
-    ++vertexCount_;
+    if (vertexCount_ == static_cast<std::size_t>(vertices_.rows())) growVertices();
+    double* row = vertices_.data() + 3 * vertexCount_++;
+    row[0] = x;
+    row[1] = y;
+    row[2] = z;
   }
 
   // corners: in, `count` 0-based vertex indices (range is checked in finish(), so files may refer
   //          to vertices that come later); group: in, OBJ group index, or -1
   void addPolygon(const int* corners, std::size_t count, long place, int group = -1);
+
+  // The common case, inline: one triangle.
+  void addTriangle(int a, int b, int c, long place, int group = -1) {
+    const std::size_t polygon = polygonCount_++;
+    if (textLocations_) polygonPlaces_.push_back(static_cast<std::uint32_t>(place));
+    if (a == b || a == c || b == c) repeatedCorner(polygon, a == b || a == c ? a : b);
+    if (triangleCount_ == static_cast<std::size_t>(faces_.rows())) growFaces(triangleCount_ + 1);
+    int* row = faces_.data() + 3 * triangleCount_++;
+    row[0] = a;
+    row[1] = b;
+    row[2] = c;
+    sourcePolygon_.push_back(static_cast<int>(polygon));
+    if (group >= 0) triangleGroups_.push_back(group);
+  }
 
   std::size_t vertexCount() const { return vertexCount_; }
   std::size_t polygonCount() const { return polygonCount_; }
@@ -51,7 +68,9 @@ public:
 
 private:
   [[noreturn]] void nonFiniteVertex(long place) const;
-  [[noreturn]] void tooManyVertices() const;
+  void growVertices();
+  [[noreturn]] void repeatedCorner(std::size_t polygon, int vertex) const;
+  void growFaces(std::size_t needed);
   [[noreturn]] void failAtPolygon(std::size_t polygon, const std::string& what) const;
   std::string vertexName(long index) const { return std::to_string(index + indexBase_); }
 
@@ -62,11 +81,14 @@ private:
   std::size_t vertexCount_ = 0;
   std::size_t polygonCount_ = 0;
   int polygonsTriangulated_ = 0;
-  std::vector<double> coordinates_;
-  std::vector<int> triangles_;      // 3 per triangle
-  std::vector<int> sourcePolygon_;  // per triangle
-  std::vector<int> triangleGroups_; // per triangle when groups are given
-  std::vector<long> polygonPlaces_; // per polygon, text formats only
+  // Filled in place (rows beyond the counts are spare capacity), so nothing is copied at the end
+  // when the announced counts were right.
+  Vertices vertices_;
+  Faces faces_;
+  std::size_t triangleCount_ = 0;
+  std::vector<int> sourcePolygon_;           // per triangle
+  std::vector<int> triangleGroups_;          // per triangle when groups are given
+  std::vector<std::uint32_t> polygonPlaces_; // per polygon, text formats only (line numbers)
   std::vector<int> scratch_;
 };
 

@@ -20,6 +20,10 @@ using VertexColors = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 3, Eigen::RowMa
 struct MeshReadOptions {
   Limits limits = defaultLimits; // counts and bytes past which a file is refused before allocating
   bool requireManifold = false;  // non-manifold edges are an error instead of a report entry
+  // Faces already validated, e.g. a training set's template when reading its subjects: a file
+  // with exactly these triangles skips the duplicate and edge analysis (coordinates and index
+  // range are still checked). The report then has topologyChecked == false.
+  const Faces* validatedFaces = nullptr;
 };
 
 struct MeshReadReport {
@@ -28,7 +32,8 @@ struct MeshReadReport {
   long boundaryEdges = 0;                           // edges used by one face (0: closed surface)
   long inconsistentEdges = 0;                       // edges whose two faces disagree on orientation
   int unusedVertices = 0;                           // vertices no face refers to
-  std::vector<std::string> warnings;                // one line each, for the CLI and the GUI
+  bool topologyChecked = true; // false: faces equal MeshReadOptions::validatedFaces, not analysed
+  std::vector<std::string> warnings; // one line each, for the CLI and the GUI
 };
 
 struct MeshContents {

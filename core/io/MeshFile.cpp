@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <sstream>
 
 namespace mensura {
 namespace {
@@ -49,12 +48,8 @@ void checkWritable(const TriangleMesh& mesh, const MeshWriteOptions& options,
                                  " vertices");
 }
 
-void encode(std::ostream& out, const TriangleMesh& mesh, MeshFormat format,
-            const MeshWriteOptions& options) {
-  if (format == MeshFormat::Obj)
-    writeObj(out, mesh, options.colors);
-  else
-    writePly(out, mesh, options);
+std::string encode(const TriangleMesh& mesh, MeshFormat format, const MeshWriteOptions& options) {
+  return format == MeshFormat::Obj ? encodeObj(mesh, options.colors) : encodePly(mesh, options);
 }
 
 } // namespace
@@ -104,7 +99,7 @@ void writeMesh(const std::filesystem::path& path, const TriangleMesh& mesh,
                const MeshWriteOptions& options) {
   const MeshFormat format = requireFormat(path, true);
   checkWritable(mesh, options, path.string());
-  writeFileAtomically(path, [&](std::ostream& out) { encode(out, mesh, format, options); });
+  writeFileAtomically(path, encode(mesh, format, options));
 }
 
 std::string encodeMesh(const TriangleMesh& mesh, MeshFormat format,
@@ -112,9 +107,7 @@ std::string encodeMesh(const TriangleMesh& mesh, MeshFormat format,
   if (format != MeshFormat::Obj && format != MeshFormat::Ply)
     throw InputError("mesh", "Mensura writes .obj and .ply only");
   checkWritable(mesh, options, "mesh");
-  std::ostringstream out(std::ios::binary);
-  encode(out, mesh, format, options);
-  return std::move(out).str();
+  return encode(mesh, format, options);
 }
 
 } // namespace mensura

@@ -120,21 +120,18 @@ private:
 
   // One corner: v, v/vt, v//vn or v/vt/vn. Returns the 0-based vertex index.
   int corner(std::string_view token) {
-    const char* p = token.data();
-    const char* end = p + token.size();
+    const char* next = token.data();
+    const char* const end = next + token.size();
     std::int64_t index = 0;
-    auto [next, error] = std::from_chars(p, end, index);
-    if (error != std::errc() || (next != end && *next != '/'))
+    if (!text::parseInteger(next, end, index) || (next != end && *next != '/'))
       builder_.fail("face: expected a vertex index, found " + text::quoted(token), line_);
     // The texture and normal parts only need to be well-formed: the mesh does not use them.
     for (int part = 0; part < 2 && next != end; ++part) {
       ++next; // the '/'
       if (next != end && *next != '/') {
         std::int64_t ignored = 0;
-        const auto parsed = std::from_chars(next, end, ignored);
-        if (parsed.ec != std::errc() || ignored == 0)
+        if (!text::parseInteger(next, end, ignored) || ignored == 0)
           builder_.fail("face: malformed corner " + text::quoted(token), line_);
-        next = parsed.ptr;
       }
       if (next != end && *next != '/')
         builder_.fail("face: malformed corner " + text::quoted(token), line_);
@@ -217,7 +214,7 @@ MeshContents readObj(std::string_view text, const std::string& source,
   return ObjParser(text, source, options).parse();
 }
 
-void writeObj(std::ostream& out, const TriangleMesh& mesh, const VertexColors* colors) {
+std::string encodeObj(const TriangleMesh& mesh, const VertexColors* colors) {
   std::string body = "# written by Mensura " MENSURA_VERSION "\n# " +
                      std::to_string(mesh.vertexCount()) + " vertices, " +
                      std::to_string(mesh.faceCount()) + " triangles\n";
@@ -244,7 +241,12 @@ void writeObj(std::ostream& out, const TriangleMesh& mesh, const VertexColors* c
     }
     body += '\n';
   }
-  out.write(body.data(), static_cast<std::streamsize>(body.size()));
+  return body;
+}
+
+void writeObj(std::ostream& out, const TriangleMesh& mesh, const VertexColors* colors) {
+  const std::string bytes = encodeObj(mesh, colors);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 } // namespace mensura

@@ -24,4 +24,7 @@ MeshContents readObj(std::string_view text, const std::string& source,
 // colors: in, optional, written as `v x y z r g b` with channels in 0..1
 void writeObj(std::ostream& out, const TriangleMesh& mesh, const VertexColors* colors = nullptr);
 
+// The same file as text in memory.
+std::string encodeObj(const TriangleMesh& mesh, const VertexColors* colors = nullptr);
+
 } // namespace mensura

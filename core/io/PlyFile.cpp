@@ -309,6 +309,7 @@ public:
       builder_.fail("truncated: the file ends inside " + element.name + " " +
                     std::to_string(index) + " of " + std::to_string(element.count));
   }
+  const char* peek() const { return p_; }
   const char* take(std::size_t bytes) {
     const char* at = p_;
     p_ += bytes;
@@ -418,11 +419,42 @@ void readVerticesBinary(BinaryReader& in, const Layout& layout, MeshBuilder& bui
   }
 }
 
+// The usual face element, `list uchar int|uint vertex_indices` alone, read a record at a time.
+// Returns the number of faces read; stops early (for the general reader to take over and
+// report) at anything else: a polygon, a bad index, the end of the data.
+template <bool swap>
+std::uint64_t readTrianglesFast(BinaryReader& in, const Layout& layout, MeshBuilder& builder) {
+  const Element& element = *layout.face;
+  const Property& list = element.properties.front();
+  if (element.properties.size() != 1 || list.countType != Type::UInt8 ||
+      (list.type != Type::Int32 && list.type != Type::UInt32))
+    return 0;
+  const auto vertexCount = static_cast<std::uint32_t>(layout.vertex->count);
+  std::uint64_t i = 0;
+  for (; i < element.count && in.remaining() >= 13; ++i) {
+    const char* record = in.peek();
+    if (static_cast<std::uint8_t>(record[0]) != 3) break;
+    std::uint32_t corner[3];
+    std::memcpy(corner, record + 1, 12);
+    if constexpr (swap)
+      for (std::uint32_t& c : corner)
+        c = __builtin_bswap32(c);
+    // A negative int reads as a huge uint: one comparison checks both ends.
+    if (corner[0] >= vertexCount || corner[1] >= vertexCount || corner[2] >= vertexCount) break;
+    builder.addTriangle(static_cast<int>(corner[0]), static_cast<int>(corner[1]),
+                        static_cast<int>(corner[2]), static_cast<long>(i));
+    in.take(13);
+  }
+  return i;
+}
+
 void readFacesBinary(BinaryReader& in, const Layout& layout, MeshBuilder& builder) {
   const Element& element = *layout.face;
   const std::uint64_t vertexCount = layout.vertex->count;
   std::vector<int> corners;
-  for (std::uint64_t i = 0; i < element.count; ++i) {
+  const std::uint64_t fast = in.swap() ? readTrianglesFast<true>(in, layout, builder)
+                                       : readTrianglesFast<false>(in, layout, builder);
+  for (std::uint64_t i = fast; i < element.count; ++i) {
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
       const Property& property = element.properties[p];
       if (!property.isList) {
@@ -654,7 +686,7 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
   return contents;
 }
 
-void writePly(std::ostream& out, const TriangleMesh& mesh, const MeshWriteOptions& options) {
+std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options) {
   const VertexColors* colors = options.colors;
   const bool single = options.singlePrecision;
   const char* scalar = single ? "float" : "double";
@@ -669,16 +701,15 @@ void writePly(std::ostream& out, const TriangleMesh& mesh, const MeshWriteOption
   if (colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   header += "element face " + std::to_string(mesh.faceCount()) + "\n";
   header += "property list uchar int vertex_indices\nend_header\n";
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
 
   const auto n = static_cast<std::size_t>(mesh.vertexCount());
   const auto f = static_cast<std::size_t>(mesh.faceCount());
-  std::string body;
+  std::string body = std::move(header);
   if (options.binary) {
     const bool swap = options.bigEndian != (std::endian::native == std::endian::big);
     const std::size_t vertexBytes = 3 * (single ? 4 : 8) + (colors ? 3 : 0);
-    body.resize(n * vertexBytes + f * 13);
-    std::size_t at = 0;
+    std::size_t at = body.size();
+    body.resize(at + n * vertexBytes + f * 13);
     for (std::size_t v = 0; v < n; ++v) {
       for (int k = 0; k < 3; ++k) {
         const double value = mesh.vertices(static_cast<Eigen::Index>(v), k);
@@ -697,7 +728,7 @@ void writePly(std::ostream& out, const TriangleMesh& mesh, const MeshWriteOption
         store(body, at, mesh.faces(static_cast<Eigen::Index>(t), k), swap);
     }
   } else {
-    body.reserve(n * (single ? 40 : 64) + f * 24);
+    body.reserve(body.size() + n * (single ? 40 : 64) + f * 24);
     for (std::size_t v = 0; v < n; ++v) {
       for (int k = 0; k < 3; ++k) {
         if (k > 0) body += ' ';
@@ -719,7 +750,12 @@ void writePly(std::ostream& out, const TriangleMesh& mesh, const MeshWriteOption
       body += '\n';
     }
   }
-  out.write(body.data(), static_cast<std::streamsize>(body.size()));
+  return body;
+}
+
+void writePly(std::ostream& out, const TriangleMesh& mesh, const MeshWriteOptions& options) {
+  const std::string bytes = encodePly(mesh, options);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); // one write: no regrowth
 }
 
 } // namespace mensura

@@ -25,4 +25,7 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
 // options: in, binary or ASCII, endianness, precision and optional colours
 void writePly(std::ostream& out, const TriangleMesh& mesh, const MeshWriteOptions& options = {});
 
+// The same file as bytes in memory.
+std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options = {});
+
 } // namespace mensura

@@ -79,17 +79,69 @@ inline std::string_view trim(std::string_view s) {
 }
 
 // The whole token as a number; false if it is not one (or has trailing characters).
+// Plain decimals of up to 15 significant digits ("-0.3492", "1700.25") take a fast path that
+// is still correctly rounded (an exact integer divided by an exact power of ten, one IEEE
+// rounding: Clinger's fast path); everything else goes to std::from_chars.
 inline bool parseNumber(std::string_view token, double& value) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
   if (token.empty()) return false;
-  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return error == std::errc() && end == token.data() + token.size();
+  const char* p = token.data();
+  const char* const end = p + token.size();
+  if (token.size() > 17) { // more than a sign, 15 digits and a point: not for the fast path
+    const auto [stop, error] = std::from_chars(p, end, value);
+    return error == std::errc() && stop == end;
+  }
+  const bool negative = *p == '-';
+  const char* q = p + (negative ? 1 : 0);
+  std::uint64_t digits = 0;
+  int significant = 0, decimals = 0;
+  bool point = false, any = false;
+  for (; q != end; ++q) {
+    if (*q >= '0' && *q <= '9') {
+      digits = digits * 10 + static_cast<std::uint64_t>(*q - '0');
+      any = true;
+      if (digits != 0) ++significant;
+      if (point) ++decimals;
+    } else if (*q == '.' && !point) {
+      point = true;
+    } else {
+      break;
+    }
+  }
+  if (q == end && any && significant <= 15) {
+    static constexpr double powers[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    if (decimals <= 15) {
+      const double magnitude = static_cast<double>(digits) / powers[decimals];
+      value = negative ? -magnitude : magnitude;
+      return true;
+    }
+  }
+  const auto [stop, error] = std::from_chars(p, end, value);
+  return error == std::errc() && stop == end;
+}
+
+// Parses a decimal integer at p (optional '-'), advancing p past it; false if there is none
+// or it does not fit in 64 bits. Faster than std::from_chars for the many indices of a mesh.
+inline bool parseInteger(const char*& p, const char* end, std::int64_t& value) {
+  const bool negative = p != end && *p == '-';
+  const char* q = p + (negative ? 1 : 0);
+  const char* const first = q;
+  std::uint64_t magnitude = 0;
+  for (; q != end && *q >= '0' && *q <= '9'; ++q) {
+    if (magnitude > (std::uint64_t{1} << 62)) return false; // far beyond any index or count
+    magnitude = magnitude * 10 + static_cast<std::uint64_t>(*q - '0');
+  }
+  if (q == first) return false;
+  value = negative ? -static_cast<std::int64_t>(magnitude) : static_cast<std::int64_t>(magnitude);
+  p = q;
+  return true;
 }
 inline bool parseNumber(std::string_view token, std::int64_t& value) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-  if (token.empty()) return false;
-  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return error == std::errc() && end == token.data() + token.size();
+  const char* p = token.data();
+  const char* const end = p + token.size();
+  return parseInteger(p, end, value) && p == end;
 }
 
 // Quotes a token for an error message, shortened and with unprintable bytes escaped.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <tuple>
 
 namespace mensura {
@@ -19,6 +20,31 @@ struct EdgeUse {
   int face() const { return static_cast<int>(faceAndDirection >> 1); }
   bool forward() const { return faceAndDirection & 1u; }
 };
+
+// Order by (hi, third, face); hi and third are valid indices, so never negative.
+std::uint64_t sortKey(const EdgeUse& use) {
+  return std::uint64_t{static_cast<std::uint32_t>(use.hi)} << 32 |
+         static_cast<std::uint32_t>(use.third);
+}
+bool operator<(const EdgeUse& x, const EdgeUse& y) {
+  const std::uint64_t kx = sortKey(x), ky = sortKey(y);
+  return kx < ky || (kx == ky && x.faceAndDirection < y.faceAndDirection);
+}
+
+// Buckets hold about six uses each: insertion sort, with std::sort for the rare large fan.
+template <class It> void sortBucket(It first, It last) {
+  if (last - first > 32) {
+    std::sort(first, last);
+    return;
+  }
+  for (It i = first + 1; i < last; ++i) {
+    const EdgeUse use = *i;
+    It j = i;
+    for (; j > first && use < *(j - 1); --j)
+      *j = *(j - 1);
+    *j = use;
+  }
+}
 
 } // namespace
 
@@ -38,7 +64,8 @@ std::string MeshDefect::describe(int vertexCount) const {
   return face + " is invalid";
 }
 
-MeshValidation validateMesh(const Vertices& vertices, const Faces& faces, int maxDefects) {
+MeshValidation validateMesh(const Vertices& vertices, const Faces& faces, int maxDefects,
+                            bool topology) {
   MeshValidation result;
   std::vector<MeshDefect>& defects = result.defects;
   const auto add = [&](MeshDefect::Kind kind, int element, int other) {
@@ -50,13 +77,23 @@ MeshValidation validateMesh(const Vertices& vertices, const Faces& faces, int ma
   const int n = static_cast<int>(vertices.rows());
   const int faceCount = static_cast<int>(faces.rows());
 
-  for (int v = 0; v < n; ++v)
-    if (!vertices.row(v).allFinite()) add(MeshDefect::Kind::NonFiniteVertex, v, 0);
+  // Raw access: this runs for every mesh read, and Eigen's checked indexing costs here.
+  const double* xyz = vertices.data();
+  for (int v = 0; v < n; ++v) {
+    const double* p = xyz + 3 * static_cast<std::size_t>(v);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      add(MeshDefect::Kind::NonFiniteVertex, v, 0);
+  }
+  const int* corners = faces.data();
+  const auto cornerOf = [corners](int f, int k) {
+    return corners[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(k)];
+  };
 
   std::vector<int> start(static_cast<std::size_t>(n) + 2, 0);
+  std::vector<char> used(static_cast<std::size_t>(n), 0);
   bool indexDefects = false;
   for (int f = 0; f < faceCount; ++f) {
-    const int a = faces(f, 0), b = faces(f, 1), c = faces(f, 2);
+    const int a = cornerOf(f, 0), b = cornerOf(f, 1), c = cornerOf(f, 2);
     bool inRange = true;
     for (const int index : {a, b, c})
       if (index < 0 || index >= n) {
@@ -72,24 +109,33 @@ MeshValidation validateMesh(const Vertices& vertices, const Faces& faces, int ma
     } else {
       for (const int lo : {std::min(a, b), std::min(b, c), std::min(c, a)})
         ++start[static_cast<std::size_t>(lo) + 2];
+      used[static_cast<std::size_t>(a)] = used[static_cast<std::size_t>(b)] =
+          used[static_cast<std::size_t>(c)] = 1;
     }
   }
+
+  result.unusedVertices = static_cast<int>(std::count(used.begin(), used.end(), 0));
+  if (!topology) return result; // in face order already: no duplicates to merge
 
   // Counting sort of the edge uses by their smaller vertex (start[v + 1] is v's first slot).
   for (std::size_t v = 2; v < start.size(); ++v)
     start[v] += start[v - 1];
-  std::vector<EdgeUse> uses(static_cast<std::size_t>(start.back()));
+  // Every slot is written below, so the array is not zeroed first.
+  const auto uses =
+      std::make_unique_for_overwrite<EdgeUse[]>(static_cast<std::size_t>(start.back()));
   for (int f = 0; f < faceCount; ++f) {
-    const int corner[3] = {faces(f, 0), faces(f, 1), faces(f, 2)};
+    const int corner[3] = {cornerOf(f, 0), cornerOf(f, 1), cornerOf(f, 2)};
     if (std::any_of(corner, corner + 3, [n](int i) { return i < 0 || i >= n; }) ||
         corner[0] == corner[1] || corner[0] == corner[2] || corner[1] == corner[2])
       continue;
-    for (int k = 0; k < 3; ++k) {
-      const int a = corner[k], b = corner[(k + 1) % 3], third = corner[(k + 2) % 3];
+    const auto file = [&](int a, int b, int third) {
       const auto slot =
           static_cast<std::size_t>(start[static_cast<std::size_t>(std::min(a, b)) + 1]++);
       uses[slot] = {std::max(a, b), third, static_cast<std::uint32_t>(f) * 2u + (a < b ? 1u : 0u)};
-    }
+    };
+    file(corner[0], corner[1], corner[2]);
+    file(corner[1], corner[2], corner[0]);
+    file(corner[2], corner[0], corner[1]);
   }
 
   // Within a vertex's bucket, sorted by (other end, third vertex, face), a run of equal `hi` is
@@ -98,12 +144,9 @@ MeshValidation validateMesh(const Vertices& vertices, const Faces& faces, int ma
   // vertex (third > hi).
   std::vector<MeshDefect> duplicates; // found out of face order; merged with the list below
   for (int v = 0; v < n; ++v) {
-    const auto first = uses.begin() + start[static_cast<std::size_t>(v)];
-    const auto last = uses.begin() + start[static_cast<std::size_t>(v) + 1];
-    std::sort(first, last, [](const EdgeUse& x, const EdgeUse& y) {
-      return std::tie(x.hi, x.third, x.faceAndDirection) <
-             std::tie(y.hi, y.third, y.faceAndDirection);
-    });
+    EdgeUse* const first = uses.get() + start[static_cast<std::size_t>(v)];
+    EdgeUse* const last = uses.get() + start[static_cast<std::size_t>(v) + 1];
+    sortBucket(first, last);
     for (auto run = first; run < last;) {
       auto end = run + 1;
       while (end < last && end->hi == run->hi)

@@ -37,6 +37,7 @@ struct MeshValidation {
   std::vector<int> nonManifoldEdgeFaces;            // per non-manifold edge: its third face
   long boundaryEdges = 0;                           // edges used by exactly one face
   long inconsistentEdges = 0; // edges whose two faces traverse them in the same direction
+  int unusedVertices = 0;     // vertices no (valid) face refers to
 
   bool valid() const { return defects.empty(); }
   bool manifold() const { return valid() && nonManifoldEdges.empty(); }
@@ -48,7 +49,10 @@ struct MeshValidation {
 // vertices:   in, one row per vertex
 // faces:      in, one row per triangle, 0-based
 // maxDefects: in, stop recording defects after this many (counting continues only as a flag)
-MeshValidation validateMesh(const Vertices& vertices, const Faces& faces, int maxDefects = 100);
+// topology:   in, false: check only coordinates, index range and repeated corners (cheap), not
+//             duplicates and edges; for faces already validated, e.g. a training set's template
+MeshValidation validateMesh(const Vertices& vertices, const Faces& faces, int maxDefects = 100,
+                            bool topology = true);
 
 // Throws InputError(source, ...) for the first defect, and for the first non-manifold edge when
 // requireManifold is set. Returns the analysis otherwise (so callers can report warnings).

@@ -81,6 +81,29 @@ private slots:
                      "empty file", -1);
   }
 
+  void skipsTheTopologyOfKnownFaces() {
+    // A training set's subjects share its validated template's faces.
+    const TriangleMesh cube = test::unitCube();
+    MeshReadOptions options;
+    options.validatedFaces = &cube.faces;
+    MeshReadReport report;
+    readMesh(meshData("cube-binary-le.ply"), options, &report);
+    QVERIFY(!report.topologyChecked);
+    const Faces other = cube.faces.topRows(11);
+    options.validatedFaces = &other;
+    readMesh(meshData("cube-binary-le.ply"), options, &report);
+    QVERIFY(report.topologyChecked);
+    QCOMPARE(report.boundaryEdges, 0L);
+    // Known faces are no excuse for missing vertices.
+    const Faces beyond = (Faces(1, 3) << 0, 1, 5).finished();
+    options.validatedFaces = &beyond;
+    expectInputError(
+        [&] {
+          readMeshBuffer("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 6\n", "t.obj", MeshFormat::Obj, options);
+        },
+        "t.obj", "refers to vertex 6, but there are only 3 vertices", 4);
+  }
+
   void writesAndReadsBackEachFormat_data() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<bool>("binary");

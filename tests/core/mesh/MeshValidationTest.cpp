@@ -117,6 +117,14 @@ private slots:
     QVERIFY(first.defectsTruncated);
   }
 
+  void withoutTopologyChecksOnlyCoordinatesAndIndices() {
+    TriangleMesh mesh = withFaces(tetrahedron(), {{0, 1, 2}, {2, 1, 0}, {0, 1, 5}});
+    const MeshValidation v = validateMesh(mesh.vertices, mesh.faces, 100, false);
+    QCOMPARE(v.defects.size(), std::size_t{1}); // the range error; the duplicate is not looked for
+    QCOMPARE(v.defects[0].kind, MeshDefect::Kind::IndexOutOfRange);
+    QCOMPARE(v.boundaryEdges, 0L);
+  }
+
   void findsNonManifoldEdges() {
     // Three triangles on the edge (0, 1).
     TriangleMesh mesh;
