@@ -102,9 +102,10 @@ int runImportMakeHuman(int argc, char** argv) {
 
   if (cl.given("report")) {
     const std::filesystem::path reportFile = cl.text("report");
+    std::filesystem::path data = options.dataDir.lexically_normal();
+    if (!data.has_filename()) data = data.parent_path(); // "DATA/" names the folder too
     const std::filesystem::path ansurDir =
-        cl.given("ansur") ? std::filesystem::path(cl.text("ansur"))
-                          : options.dataDir.lexically_normal().parent_path() / "ansur2";
+        cl.given("ansur") ? std::filesystem::path(cl.text("ansur")) : data.parent_path() / "ansur2";
     const std::vector<AnsurComparisonRow> rows =
         compareWithAnsur(set.measurementSet, report.measurements, report.sexes, ansurDir);
     JsonValue run = JsonValue::object();

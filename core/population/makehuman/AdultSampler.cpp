@@ -50,8 +50,10 @@ struct Calibrated {
 // thigh, calf, biceps (flexed in ANSUR) and wrist circumference, biacromial breadth,
 // acromion-radiale and radiale-stylion length, foot length. Priors kept the sliders near
 // MakeHuman's defaults and the modifiers that no such measurement sees near 0 +- 0.12.
-// MakeHuman's default young adults are slimmer than US Army personnel, hence weight near 0.8-0.9
-// and longer upper arms (its humerus is short for its stature).
+// After a check on 500 men the male neck modifier's mean was lowered by hand (-0.198 to -0.47;
+// the neck was 2.7% large). MakeHuman's default young adults are slimmer than US Army
+// personnel, hence weight near 0.8-0.9 and longer upper arms (its humerus is short for its
+// stature).
 // clang-format off
 constexpr Calibrated calibrated[] = {
     // name                       female          male
@@ -61,7 +63,7 @@ constexpr Calibrated calibrated[] = {
     {"height",                    0.536, 0.040,  0.551, 0.025},
     {"proportions",               0.349, 0.000,  0.427, 0.000},
     {"breastSize",                0.572, 0.059,  0.500, 0.000},
-    {"measure-neck-circ",         0.185, 0.163, -0.198, 0.000},
+    {"measure-neck-circ",         0.185, 0.163, -0.470, 0.000},
     {"measure-neck-height",      -0.010, 0.000, -0.001, 0.142},
     {"measure-upperarm-circ",     0.348, 0.500,  0.141, 0.427},
     {"measure-upperarm-length",   0.800, 0.218,  0.600, 0.224},
