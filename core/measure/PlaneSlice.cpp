@@ -72,6 +72,7 @@ std::vector<SliceChain> slicePlane(const SliceDomain& domain, const Vertices& ve
 
   std::vector<int> pointOfEdge(domain.edges_.size(), -1);
   std::vector<SurfacePoint> cuts;
+  std::vector<int> cutEdges; // the local edge of each cut
   const auto cut = [&](bool zeroIsAbove) {
     const auto above = [&](int local) {
       const double d = distance[static_cast<std::size_t>(local)];
@@ -84,6 +85,7 @@ std::vector<SliceChain> slicePlane(const SliceDomain& domain, const Vertices& ve
       const double db = distance[static_cast<std::size_t>(edge.localB)];
       pointOfEdge[e] = static_cast<int>(cuts.size());
       cuts.push_back({edge.a, edge.b, std::clamp(da / (da - db), 0.0, 1.0)});
+      cutEdges.push_back(static_cast<int>(e));
     }
   };
   cut(true);
@@ -130,20 +132,13 @@ std::vector<SliceChain> slicePlane(const SliceDomain& domain, const Vertices& ve
   };
 
   // Open chains first, from the crossed edges on the domain's boundary, so that none is started
-  // in its middle; then the closed loops that remain.
-  for (std::size_t e = 0; e < domain.edges_.size(); ++e)
-    if (pointOfEdge[e] >= 0 && facesOf(static_cast<int>(e)).size() == 1) {
-      const int f = nextFace(static_cast<int>(e));
-      if (f >= 0) walk(static_cast<int>(e), f);
-    }
-  for (std::size_t f = 0; f < domain.faceEdges_.size(); ++f) {
-    if (visited[f]) continue;
-    for (const int e : domain.faceEdges_[f])
-      if (pointOfEdge[static_cast<std::size_t>(e)] >= 0) {
-        walk(e, static_cast<int>(f));
-        break;
-      }
-  }
+  // in its middle; then the closed loops that remain. Only crossed edges are visited, so this
+  // costs the slice, not the domain.
+  for (const int e : cutEdges)
+    if (facesOf(e).size() == 1)
+      if (const int f = nextFace(e); f >= 0) walk(e, f);
+  for (const int e : cutEdges)
+    if (const int f = nextFace(e); f >= 0) walk(e, f);
   return chains;
 }
 
