@@ -37,7 +37,9 @@ public:
 
   // Exact derivative of measure(index, .) at `vertices` for the current combinatorics (path,
   // sliced edges, hull vertices, lowest vertex), including how slice points slide along their
-  // edges when vertices move. Agrees with finite differences where those are unchanged.
+  // edges when vertices move, the plane following its vertex and, for a normal along two
+  // landmarks, turning with them. Agrees with finite differences where those are unchanged.
+  // Sorted by vertex, one entry per vertex.
   VertexGradient gradient(int index, const Vertices& vertices) const;
 
 private:
