@@ -291,7 +291,7 @@ void BodyScene::setHighlight(int measurement) {
 void BodyScene::updateOverlays() {
   const Eigen::AlignedBox3d box = bounds();
   const double lift = box.isEmpty() ? 1.0 : 0.002 * box.diagonal().norm();
-  pieces_ = overlayPieces(overlays_, vertices_, normals_, front_, lift);
+  pieces_ = overlayPieces(overlays_, vertices_, normals_, up_, front_, lift);
   const vtkSmartPointer<vtkPolyData> all = overlayPolyData(pieces_);
   setLines(*overlayActor_, all, overlaysVisible_);
   setLines(*overlayXrayActor_, all, overlaysVisible_);
@@ -329,8 +329,14 @@ std::optional<int> BodyScene::pickMeasurement(double x, double y, double toleran
 }
 
 void BodyScene::setView(View view, double aspect, const std::optional<Eigen::AlignedBox3d>& frame) {
-  const Eigen::AlignedBox3d box = frame ? *frame : bounds();
+  Eigen::AlignedBox3d box = frame ? *frame : bounds();
   if (box.isEmpty()) return;
+  // What is drawn beside the body (height rods) is part of the picture too.
+  for (const OverlayPiece& p : pieces_) {
+    if (!overlaysVisible_ && p.measurement != highlight_) continue;
+    box.extend(p.from);
+    box.extend(p.to);
+  }
   vtkCamera& camera = *renderer_->GetActiveCamera();
   // With a scalar bar on the right, the body is framed in the rest of the viewport.
   const double barShare = hasColourMap() ? 0.2 : 0.0;

@@ -7,6 +7,7 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <limits>
 
@@ -28,12 +29,16 @@ bool valid(const SurfacePoint& p, Eigen::Index n) {
 
 std::vector<OverlayPiece> overlayPieces(const std::vector<MeasurementOverlay>& overlays,
                                         const Vertices& vertices, const Vertices& normals,
-                                        const Eigen::Vector3d& front, double lift,
-                                        const ErrorScale& scale) {
+                                        const Eigen::Vector3d& up, const Eigen::Vector3d& front,
+                                        double lift, const ErrorScale& scale) {
   std::vector<OverlayPiece> pieces;
   if (vertices.rows() == 0) return pieces;
-  // Heights stand on a plane just in front of the body.
+  // Heights stand in front of the body and beside its right side, one rod beside the other,
+  // so that they are clear of the body in both the front and the side view.
+  const Eigen::Vector3d right = front.cross(up).normalized();
   const double frontPlane = (vertices * front).maxCoeff() + 4.0 * lift;
+  double rightPlane = (vertices * right).maxCoeff() + 4.0 * lift;
+  const double rodSpacing = 8.0 * lift;
 
   for (const MeasurementOverlay& o : overlays) {
     const Rgb colour = o.errorMm ? errorColour(*o.errorMm, scale) : neutralOverlayColour;
@@ -48,10 +53,12 @@ std::vector<OverlayPiece> overlayPieces(const std::vector<MeasurementOverlay>& o
         const SurfacePoint& landmark = fromIsTop ? s.from : s.to;
         const Eigen::Vector3d top = landmark.position(vertices);
         const Eigen::Vector3d bottom = (fromIsTop ? s.to : s.from).position(vertices);
-        const Eigen::Vector3d rodTop = top + (frontPlane - front.dot(top)) * front;
+        const Eigen::Vector3d rodTop =
+            top + (frontPlane - front.dot(top)) * front + (rightPlane - right.dot(top)) * right;
         const Eigen::Vector3d rodBottom = rodTop - u.dot(top - bottom) * u;
         add(rodTop, rodBottom);
         add(liftedPosition(landmark, vertices, normals, lift), rodTop);
+        rightPlane += rodSpacing;
       } else {
         add(liftedPosition(s.from, vertices, normals, lift),
             liftedPosition(s.to, vertices, normals, lift));

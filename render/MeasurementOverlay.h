@@ -2,8 +2,8 @@
 // Measurements drawn on the body: the segments of each measurement's Linearisation (Euclidean
 // chords, geodesic paths along edges, the convex hull of a circumference's slice) lifted a
 // little off the surface so they are not hidden in it, each coloured by its error. Heights are
-// drawn as a vertical line in front of the body, from the landmark's level down to the other
-// end's level, with a tick to the landmark, like a measuring rod.
+// drawn as vertical rods in front of the body and beside its right side, from the landmark's
+// level down to the other end's level, with a tick to the landmark, like a measuring rod.
 
 #include "core/measure/Linearisation.h"
 #include "core/mesh/TriangleMesh.h"
@@ -32,12 +32,12 @@ struct OverlayPiece {
 };
 
 // The pieces of `overlays` drawn on `vertices`.
-// normals: in, vertexNormals(vertices, faces), used to lift points off the surface by `lift`;
-// front:   in, the body's front axis (heights stand in front of the body).
+// normals:   in, vertexNormals(vertices, faces), used to lift points off the surface by `lift`;
+// up, front: in, the body's axes (heights stand in front of the body, beside its right side).
 std::vector<OverlayPiece> overlayPieces(const std::vector<MeasurementOverlay>& overlays,
                                         const Vertices& vertices, const Vertices& normals,
-                                        const Eigen::Vector3d& front, double lift,
-                                        const ErrorScale& scale = {});
+                                        const Eigen::Vector3d& up, const Eigen::Vector3d& front,
+                                        double lift, const ErrorScale& scale = {});
 
 // Lines with a cell colour array "colour" (RGB bytes) and cell ids "measurement".
 // only: in, -1 for every piece, else the pieces of that measurement only.

@@ -1,7 +1,19 @@
 # mensura_ui: Qt6 widgets, the VTK viewport (a QOpenGLWidget hosting
 # vtkGenericOpenGLRenderWindow) and the prediction worker.
 add_library(mensura_ui STATIC
+  BuiltInPopulation.cpp
+  Design.cpp
+  DesignSession.cpp
+  ErrorTable.cpp
+  Icons.cpp
   MainWindow.cpp
+  MeasurementPanel.cpp
+  ModelLoader.cpp
+  ParametersPanel.cpp
+  PredictionWorker.cpp
+  Report.cpp
+  SurfaceFormat.cpp
+  Viewport.cpp
 )
 set_target_properties(mensura_ui PROPERTIES AUTOMOC ON)
 target_include_directories(mensura_ui PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -39,7 +39,7 @@ private slots:
   void segmentsAreLiftedOffTheSurface() {
     const Vertices normals = vertexNormals(cylinder().vertices, cylinder().faces);
     const auto pieces = overlayPieces({{7, ringLoop(4), 0.2}}, cylinder().vertices, normals,
-                                      Eigen::Vector3d::UnitZ(), 3.0);
+                                      Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 3.0);
     QCOMPARE(int(pieces.size()), segments);
     for (const OverlayPiece& p : pieces) {
       QCOMPARE(p.measurement, 7);
@@ -55,7 +55,7 @@ private slots:
     l.segments.push_back({{vertex(4, 0), vertex(4, 1), 0.5}, {vertex(5, 0), vertex(5, 1), 0.5}});
     const Vertices normals = vertexNormals(cylinder().vertices, cylinder().faces);
     const auto pieces = overlayPieces({{0, l, std::nullopt}}, cylinder().vertices, normals,
-                                      Eigen::Vector3d::UnitZ(), 0.0);
+                                      Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 0.0);
     QCOMPARE(int(pieces.size()), 1);
     const Eigen::Vector3d expected =
         0.5 *
@@ -69,22 +69,24 @@ private slots:
     const int top = vertex(rings - 1, 3), floor = vertex(0, 3);
     l.segments.push_back({{floor, floor, 0.0}, {top, top, 0.0}}); // either order
     const Vertices normals = vertexNormals(cylinder().vertices, cylinder().faces);
-    const auto pieces =
-        overlayPieces({{2, l, 15.0}}, cylinder().vertices, normals, Eigen::Vector3d::UnitZ(), 2.0);
+    const auto pieces = overlayPieces({{2, l, 15.0}}, cylinder().vertices, normals,
+                                      Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 2.0);
     QCOMPARE(int(pieces.size()), 2); // the rod and the tick to the landmark
     const OverlayPiece& rod = pieces[0];
     QVERIFY(std::abs((rod.from - rod.to).norm() - 1600.0) < 1e-9);
     QVERIFY(std::abs(rod.from.x() - rod.to.x()) < 1e-12 &&
             std::abs(rod.from.z() - rod.to.z()) < 1e-12);
-    QVERIFY(rod.from.z() > 100.0); // in front of the body (max z = 100)
+    QVERIFY(rod.from.z() > 100.0);  // in front of the body (max z = 100)
+    QVERIFY(rod.from.x() < -100.0); // beside its right side (-x for a body facing +z)
     QCOMPARE(rod.from.y(), 1600.0);
     QCOMPARE(pieces[1].to, rod.from);
     QCOMPARE(rod.colour, errorColour(15.0));
   }
   void polyDataCarriesColoursAndIds() {
     const Vertices normals = vertexNormals(cylinder().vertices, cylinder().faces);
-    const auto pieces = overlayPieces({{1, ringLoop(2), 0.0}, {5, ringLoop(6), 30.0}},
-                                      cylinder().vertices, normals, Eigen::Vector3d::UnitZ(), 1.0);
+    const auto pieces =
+        overlayPieces({{1, ringLoop(2), 0.0}, {5, ringLoop(6), 30.0}}, cylinder().vertices, normals,
+                      Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 1.0);
     const auto all = overlayPolyData(pieces);
     QCOMPARE(all->GetNumberOfLines(), vtkIdType(2 * segments));
     const auto one = overlayPolyData(pieces, 5);
@@ -98,9 +100,9 @@ private slots:
     Linearisation l;
     l.segments.push_back({{0, 0, 0.0}, {999999, 999999, 0.0}});
     const Vertices normals = vertexNormals(cylinder().vertices, cylinder().faces);
-    QVERIFY(
-        overlayPieces({{0, l, 0.0}}, cylinder().vertices, normals, Eigen::Vector3d::UnitZ(), 1.0)
-            .empty());
+    QVERIFY(overlayPieces({{0, l, 0.0}}, cylinder().vertices, normals, Eigen::Vector3d::UnitY(),
+                          Eigen::Vector3d::UnitZ(), 1.0)
+                .empty());
   }
 };
 

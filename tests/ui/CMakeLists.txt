@@ -1,1 +1,3 @@
-# Tests of ui/.
+# Tests of ui/. The ones with windows need an X display and run under xvfb-run (GUI).
+mensura_add_test(ViewportTest SOURCES ViewportTest.cpp LIBRARIES mensura_ui GUI)
+mensura_add_test(PredictionWorkerTest SOURCES PredictionWorkerTest.cpp TestPopulation.h LIBRARIES mensura_ui)

@@ -1,0 +1,137 @@
+// The background worker: results match the targets, rapid requests coalesce, cancellation and
+// failures are reported without taking the worker down.
+#include "ui/PredictionWorker.h"
+
+#include "TestPopulation.h"
+
+#include <QSignalSpy>
+#include <QtTest>
+
+using namespace mensura;
+using namespace mensura::ui;
+
+namespace {
+struct Fixture {
+  std::shared_ptr<const Model> model = test::testModel();
+  std::shared_ptr<const Predictor> predictor = std::make_shared<const Predictor>(model);
+  std::shared_ptr<const Measurer> measurer =
+      std::make_shared<const Measurer>(model->faces, model->measurementSet);
+};
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+int waist() {
+  return fixture().model->measurementSet.indexOf("waist_circumference");
+}
+
+Targets waistTarget(double mm) {
+  Targets t(std::size_t(fixture().model->measurementCount()));
+  t[std::size_t(waist())] = mm;
+  return t;
+}
+} // namespace
+
+// QSignalSpy records in the emitting (worker) thread, possibly before a spy.wait() would start:
+// the tests wait on the counts instead.
+class PredictionWorkerTest : public QObject {
+  Q_OBJECT
+private slots:
+  void resultMeetsTheTarget() {
+    PredictionWorker worker;
+    worker.setModel(fixture().predictor, fixture().measurer);
+    QSignalSpy shapes(&worker, &PredictionWorker::shapeReady);
+    QSignalSpy finished(&worker, &PredictionWorker::finished);
+    QSignalSpy failed(&worker, &PredictionWorker::failed);
+    const double mean = fixture().model->measurementStatistics.mean(waist());
+    const quint64 id = worker.request(waistTarget(mean * 1.08), {});
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() + failed.count() > 0, 20000);
+    QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.at(0).at(1).toString()));
+    const auto output = finished.at(0).at(0).value<std::shared_ptr<const PredictionOutput>>();
+    QCOMPARE(output->id, id);
+    const double measured = fixture().measurer->measure(waist(), output->result.vertices);
+    QVERIFY2(std::abs(measured - mean * 1.08) < 1.0,
+             qPrintable(QString("measured %1, target %2").arg(measured).arg(mean * 1.08)));
+    QCOMPARE(int(output->linearisations.size()), fixture().model->measurementCount());
+    // The feature-analysis shape came first, before the refinement.
+    QVERIFY(shapes.count() >= 2);
+    QCOMPARE(shapes.at(0).at(1).value<Stage>(), Stage::FeatureAnalysis);
+    QVERIFY(shapes.at(0).at(2).toBool());
+  }
+
+  void rapidRequestsCoalesce() {
+    PredictionWorker worker;
+    worker.setModel(fixture().predictor, fixture().measurer);
+    QSignalSpy finished(&worker, &PredictionWorker::finished);
+    const double mean = fixture().model->measurementStatistics.mean(waist());
+    quint64 last = 0;
+    double lastTarget = 0;
+    for (int i = 0; i < 50; ++i) {
+      lastTarget = mean * (0.95 + 0.002 * i);
+      last = worker.request(waistTarget(lastTarget), {});
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(worker.idle(), 20000);
+    QCoreApplication::processEvents();
+    const PredictionWorker::Counters c = worker.counters();
+    QCOMPARE(c.requested, 50);
+    QVERIFY2(c.completed <= 3, qPrintable(QString("%1 predictions completed").arg(c.completed)));
+    QVERIFY(c.started <= 4);
+    QVERIFY(finished.count() >= 1);
+    const auto output = finished.last().at(0).value<std::shared_ptr<const PredictionOutput>>();
+    QCOMPARE(output->id, last);
+    QVERIFY(std::abs(fixture().measurer->measure(waist(), output->result.vertices) - lastTarget) <
+            1.0);
+  }
+
+  void cancellationStopsTheJob() {
+    PredictionWorker worker;
+    worker.setModel(fixture().predictor, fixture().measurer);
+    QSignalSpy cancelled(&worker, &PredictionWorker::cancelled);
+    QSignalSpy finished(&worker, &PredictionWorker::finished);
+    QSignalSpy failed(&worker, &PredictionWorker::failed);
+    // Cancel as soon as the feature-analysis shape is out, from the worker thread itself, so the
+    // job is certainly still running (stages 1 and 2 are to come).
+    connect(
+        &worker, &PredictionWorker::shapeReady, &worker, [&worker] { worker.cancelAll(); },
+        Qt::DirectConnection);
+    const double mean = fixture().model->measurementStatistics.mean(waist());
+    const quint64 id = worker.request(waistTarget(mean * 1.1), {});
+    QTRY_VERIFY_WITH_TIMEOUT(cancelled.count() + failed.count() + finished.count() > 0, 10000);
+    QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.at(0).at(1).toString()));
+    QCOMPARE(cancelled.count(), 1);
+    QCOMPARE(cancelled.at(0).at(0).toULongLong(), id);
+    QTRY_VERIFY(worker.idle());
+    QCOMPARE(finished.count(), 0);
+    QCOMPARE(worker.counters().cancelled, 1);
+    // A cancelled worker takes the next request as usual.
+    worker.disconnect(&worker);
+    worker.request(waistTarget(mean), {});
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() > 0, 20000);
+  }
+
+  void failureIsReportedAndTheWorkerGoesOn() {
+    PredictionWorker worker;
+    worker.setModel(fixture().predictor, fixture().measurer);
+    QSignalSpy failed(&worker, &PredictionWorker::failed);
+    QSignalSpy finished(&worker, &PredictionWorker::finished);
+    worker.request(waistTarget(-5.0), {}); // not a length: the predictor refuses it
+    QTRY_VERIFY_WITH_TIMEOUT(failed.count() > 0, 10000);
+    QVERIFY(!failed.at(0).at(1).toString().isEmpty());
+    worker.request(Targets(1), {}); // wrong size
+    QTRY_VERIFY_WITH_TIMEOUT(failed.count() > 1, 10000);
+    const double mean = fixture().model->measurementStatistics.mean(waist());
+    worker.request(waistTarget(mean), {});
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() > 0, 20000);
+    QCOMPARE(worker.counters().failed, 2);
+  }
+
+  void noModelIsAFailureNotACrash() {
+    PredictionWorker worker;
+    QSignalSpy failed(&worker, &PredictionWorker::failed);
+    worker.request(Targets(3), {});
+    QTRY_VERIFY_WITH_TIMEOUT(failed.count() > 0, 5000);
+  }
+};
+
+QTEST_GUILESS_MAIN(PredictionWorkerTest)
+#include "PredictionWorkerTest.moc"

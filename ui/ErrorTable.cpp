@@ -1,0 +1,113 @@
+#include "ui/ErrorTable.h"
+
+#include "render/ColorMaps.h"
+
+#include <QHeaderView>
+
+#include <cmath>
+
+namespace mensura::ui {
+
+namespace {
+// A cell that sorts by its number, not by its text.
+class NumberItem : public QTableWidgetItem {
+public:
+  NumberItem(double value, const QString& text) : QTableWidgetItem(text) {
+    setData(Qt::UserRole, value);
+    setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  }
+  bool operator<(const QTableWidgetItem& other) const override {
+    return data(Qt::UserRole).toDouble() < other.data(Qt::UserRole).toDouble();
+  }
+};
+} // namespace
+
+ErrorTable::ErrorTable(DesignSession& session, QWidget* parent)
+    : QTableWidget(parent), session_(session) {
+  setColumnCount(ColumnCount);
+  setEditTriggers(QAbstractItemView::NoEditTriggers);
+  setSelectionBehavior(QAbstractItemView::SelectRows);
+  setSelectionMode(QAbstractItemView::SingleSelection);
+  verticalHeader()->hide();
+  horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  horizontalHeader()->setSectionResizeMode(Name, QHeaderView::Stretch);
+  setWordWrap(false);
+  setTextElideMode(Qt::ElideRight);
+  verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
+  setAlternatingRowColors(true);
+  // Catalogue order until the user clicks a column header.
+  setSortingEnabled(true);
+  horizontalHeader()->setSortIndicator(-1, Qt::AscendingOrder);
+  connect(&session_, &DesignSession::resultChanged, this, &ErrorTable::refresh);
+  connect(&session_, &DesignSession::unitChanged, this, &ErrorTable::refresh);
+  connect(&session_, &DesignSession::modelChanged, this, &ErrorTable::refresh);
+  connect(this, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
+    if (QTableWidgetItem* it = item(row, Name))
+      emit measurementActivated(it->data(Qt::UserRole).toInt());
+  });
+  refresh();
+}
+
+int ErrorTable::rowOf(int index) const {
+  for (int r = 0; r < rowCount(); ++r)
+    if (item(r, Name) && item(r, Name)->data(Qt::UserRole).toInt() == index) return r;
+  return -1;
+}
+
+void ErrorTable::refresh() {
+  const render::LengthUnit unit = session_.unit();
+  const QString u = render::symbol(unit);
+  setHorizontalHeaderLabels({tr("Measurement"), tr("Target %1").arg(u), tr("Achieved %1").arg(u),
+                             tr("Error mm"), tr("Error %"), tr("Source")});
+  const auto result = session_.result();
+  const bool sorting = isSortingEnabled();
+  setSortingEnabled(false);
+  setRowCount(result ? session_.count() : 0);
+  worst_ = -1;
+  if (!result) {
+    setSortingEnabled(sorting);
+    return;
+  }
+
+  double worstError = -1;
+  bool worstPinned = false;
+  for (int i = 0; i < session_.count(); ++i) {
+    const MeasurementOutcome& o = result->result.measurements[std::size_t(i)];
+    const double error = o.achieved - o.target;
+    const bool pinned = !o.inferred;
+    // Pinned measurements are what the designer asked for: the worst of those is the one to fix.
+    if ((pinned && !worstPinned) || (pinned == worstPinned && std::abs(error) > worstError)) {
+      worst_ = i;
+      worstError = std::abs(error);
+      worstPinned = pinned;
+    }
+    auto* name = new QTableWidgetItem(QString::fromStdString(session_.definition(i).label));
+    name->setData(Qt::UserRole, i);
+    setItem(i, Name, name);
+    setItem(i, Target, new NumberItem(o.target, formatLength(o.target, unit, false)));
+    setItem(i, Achieved, new NumberItem(o.achieved, formatLength(o.achieved, unit, false)));
+    auto* e = new NumberItem(std::abs(error),
+                             QString("%1%2").arg(error >= 0 ? "+" : "").arg(error, 0, 'f', 2));
+    if (pinned) {
+      const render::Rgb c = render::errorColour(error);
+      e->setForeground(QColor(c[0], c[1], c[2]).darker(130));
+    }
+    setItem(i, ErrorMm, e);
+    const double percent = o.target > 0 ? 100.0 * error / o.target : 0.0;
+    setItem(i, ErrorPercent, new NumberItem(std::abs(percent), QString::number(percent, 'f', 2)));
+    setItem(i, Source, new QTableWidgetItem(pinned ? tr("set") : tr("inferred")));
+  }
+  if (worst_ >= 0) {
+    for (int c = 0; c < ColumnCount; ++c) {
+      QTableWidgetItem* it = item(worst_, c);
+      QFont f = it->font();
+      f.setBold(true);
+      it->setFont(f);
+      it->setBackground(QColor(255, 225, 215));
+      it->setToolTip(tr("The largest error"));
+    }
+  }
+  setSortingEnabled(sorting);
+}
+
+} // namespace mensura::ui

@@ -1,0 +1,135 @@
+#include "ui/ModelLoader.h"
+
+#include "core/common/InputError.h"
+#include "core/io/ModelFile.h"
+#include "core/io/TrainingSetFile.h"
+#include "core/model/Training.h"
+#include "ui/BuiltInPopulation.h"
+
+#include <QCryptographicHash>
+#include <QDir>
+#include <QDirIterator>
+#include <QFileInfo>
+
+namespace mensura::ui {
+
+QString ModelSource::describe() const {
+  switch (kind) {
+  case Kind::BuiltIn:
+    return QObject::tr("the built-in population");
+  case Kind::TrainingSet:
+    return QDir::toNativeSeparators(path);
+  case Kind::ModelFile:
+    return QDir::toNativeSeparators(path);
+  }
+  return {};
+}
+
+ModelLoader::ModelLoader(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<std::shared_ptr<const mensura::ui::LoadedModel>>();
+}
+
+ModelLoader::~ModelLoader() {
+  cancel();
+  if (thread_.joinable()) thread_.join();
+}
+
+void ModelLoader::cancel() {
+  if (cancel_) cancel_->cancel();
+}
+
+QString ModelLoader::cacheFile(const ModelSource& source) const {
+  if (cacheDir_.isEmpty() || source.kind == ModelSource::Kind::ModelFile) return {};
+  QCryptographicHash hash(QCryptographicHash::Sha1);
+  hash.addData(QByteArray(MENSURA_VERSION));
+  if (source.kind == ModelSource::Kind::BuiltIn) {
+    hash.addData(builtInPopulationKey().toUtf8());
+  } else {
+    // The folder's identity and every file's size and time: any change retrains.
+    const QFileInfo dir(source.path);
+    hash.addData(dir.canonicalFilePath().toUtf8());
+    QDirIterator it(dir.canonicalFilePath(), QDir::Files, QDirIterator::Subdirectories);
+    QStringList entries;
+    while (it.hasNext()) {
+      const QFileInfo f(it.next());
+      entries << QString("%1|%2|%3")
+                     .arg(f.filePath())
+                     .arg(f.size())
+                     .arg(f.lastModified().toMSecsSinceEpoch());
+    }
+    entries.sort();
+    hash.addData(entries.join('\n').toUtf8());
+  }
+  const QString prefix = source.kind == ModelSource::Kind::BuiltIn ? "builtin-" : "set-";
+  return QDir(cacheDir_).filePath(prefix + hash.result().toHex().left(16) + modelFileExtension);
+}
+
+void ModelLoader::load(const ModelSource& source) {
+  cancel();
+  if (thread_.joinable()) thread_.join();
+  cancel_.emplace();
+  busy_ = true;
+  thread_ = std::thread(&ModelLoader::run, this, source, cacheFile(source), cancel_->token());
+}
+
+void ModelLoader::run(ModelSource source, QString cache, CancellationToken cancel) {
+  try {
+    std::shared_ptr<const Model> model;
+    bool fromCache = false;
+    const std::string sourceText = source.describe().toStdString();
+
+    if (source.kind == ModelSource::Kind::ModelFile) {
+      emit progress(tr("Reading the model"), 0, 1);
+      model = std::make_shared<const Model>(readModel(source.path.toStdString()));
+    } else if (!cache.isEmpty() && QFileInfo::exists(cache)) {
+      emit progress(tr("Reading the cached model"), 0, 1);
+      try {
+        model = std::make_shared<const Model>(readModel(cache.toStdString()));
+        fromCache = true;
+      } catch (const std::exception& e) {
+        // A damaged cache is not the user's problem: train again and replace it.
+        qWarning("ignoring the cached model %s: %s", qPrintable(cache), e.what());
+      }
+    }
+    if (!model) {
+      TrainingSet set;
+      const LoadProgress subjects = [&](int done, int total) {
+        emit progress(tr("Loading the training bodies"), done, total);
+      };
+      if (source.kind == ModelSource::Kind::BuiltIn) {
+        set = builtInPopulation(subjects, cancel);
+      } else {
+        TrainingSetLoadOptions options;
+        options.progress = subjects;
+        options.cancel = cancel;
+        set = loadTrainingSet(source.path.toStdString(), options);
+      }
+      cancel.throwIfCancelled();
+      const TrainingProgress training = [&](const std::string& step, int done, int total) {
+        emit progress(tr("Training: %1").arg(QString::fromStdString(step)), done, total);
+      };
+      model = std::make_shared<const Model>(trainModel(set, {}, training, cancel));
+      if (!cache.isEmpty()) {
+        try {
+          QDir().mkpath(QFileInfo(cache).absolutePath());
+          writeModel(cache.toStdString(), *model);
+        } catch (const std::exception& e) {
+          qWarning("could not cache the model: %s", e.what());
+        }
+      }
+    }
+    cancel.throwIfCancelled();
+    emit progress(tr("Preparing the predictor"), 0, 1);
+    auto ready = std::make_shared<const LoadedModel>(prepareModel(model, source.describe()));
+    cancel.throwIfCancelled();
+    busy_ = false;
+    emit loaded(std::move(ready), fromCache);
+  } catch (const Cancelled&) {
+    busy_ = false;
+  } catch (const std::exception& e) {
+    busy_ = false;
+    emit failed(QString::fromStdString(e.what()));
+  }
+}
+
+} // namespace mensura::ui

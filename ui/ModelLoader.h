@@ -1,0 +1,59 @@
+#pragma once
+// Loads a model off the GUI thread, with progress: the built-in population (generated, then
+// trained), a training-set folder (loaded, then trained) or a model file. Trained models are
+// cached (core/io/ModelFile) under the cache folder, keyed by the source, so a second start is
+// instant. A newer load cancels the running one. Errors come back as one line naming the file
+// and the reason.
+
+#include "ui/DesignSession.h"
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+namespace mensura::ui {
+
+struct ModelSource {
+  enum class Kind { BuiltIn, TrainingSet, ModelFile };
+  Kind kind = Kind::BuiltIn;
+  QString path; // the folder or file; empty for BuiltIn
+  QString describe() const;
+};
+
+class ModelLoader : public QObject {
+  Q_OBJECT
+public:
+  explicit ModelLoader(QObject* parent = nullptr);
+  ~ModelLoader() override; // cancels and joins
+
+  // Where trained models are cached; empty disables the cache.
+  void setCacheDirectory(const QString& dir) { cacheDir_ = dir; }
+  const QString& cacheDirectory() const { return cacheDir_; }
+
+  void load(const ModelSource& source);
+  void cancel();
+  bool busy() const { return busy_; }
+
+  // The cache file a source would use (empty when there is no cache or no stable key).
+  QString cacheFile(const ModelSource& source) const;
+
+signals:
+  void progress(QString step, int done, int total);
+  void loaded(std::shared_ptr<const mensura::ui::LoadedModel> model, bool fromCache);
+  void failed(QString message);
+
+private:
+  void run(ModelSource source, QString cacheFile, CancellationToken cancel);
+
+  QString cacheDir_;
+  std::thread thread_;
+  std::optional<CancellationSource> cancel_;
+  std::atomic<bool> busy_{false};
+};
+
+} // namespace mensura::ui
+
+Q_DECLARE_METATYPE(std::shared_ptr<const mensura::ui::LoadedModel>)

@@ -1,0 +1,126 @@
+#include "ui/PredictionWorker.h"
+
+#include <exception>
+
+namespace mensura::ui {
+
+PredictionWorker::PredictionWorker(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<mensura::Stage>();
+  qRegisterMetaType<std::shared_ptr<const mensura::Vertices>>();
+  qRegisterMetaType<std::shared_ptr<const mensura::ui::PredictionOutput>>();
+  thread_ = std::thread([this] { run(); });
+}
+
+PredictionWorker::~PredictionWorker() {
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+    queued_.reset();
+    if (running_) running_->cancel();
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void PredictionWorker::setModel(std::shared_ptr<const Predictor> predictor,
+                                std::shared_ptr<const Measurer> measurer) {
+  const std::lock_guard lock(mutex_);
+  predictor_ = std::move(predictor);
+  measurer_ = std::move(measurer);
+  queued_.reset();
+  if (running_) running_->cancel();
+}
+
+quint64 PredictionWorker::request(const Targets& targets, const PredictionParameters& parameters) {
+  quint64 id;
+  {
+    const std::lock_guard lock(mutex_);
+    id = nextId_++;
+    ++counters_.requested;
+    queued_ = Job{id, targets, parameters, predictor_, measurer_};
+    if (running_) running_->cancel();
+  }
+  wake_.notify_all();
+  return id;
+}
+
+void PredictionWorker::cancelAll() {
+  const std::lock_guard lock(mutex_);
+  queued_.reset();
+  if (running_) running_->cancel();
+}
+
+PredictionWorker::Counters PredictionWorker::counters() const {
+  const std::lock_guard lock(mutex_);
+  return counters_;
+}
+
+bool PredictionWorker::idle() const {
+  const std::lock_guard lock(mutex_);
+  return !queued_ && !running_;
+}
+
+void PredictionWorker::run() {
+  for (;;) {
+    Job job;
+    CancellationToken token;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [this] { return stop_ || queued_; });
+      if (stop_) return;
+      job = std::move(*queued_);
+      queued_.reset();
+      running_.emplace();
+      token = running_->token();
+      ++counters_.started;
+    }
+    execute(job, token);
+    const std::lock_guard lock(mutex_);
+    running_.reset();
+  }
+}
+
+void PredictionWorker::execute(const Job& job, const CancellationToken& token) {
+  const auto count = [this](int Counters::*field) {
+    const std::lock_guard lock(mutex_);
+    ++(counters_.*field);
+  };
+  try {
+    if (!job.predictor) throw std::runtime_error("no model is loaded");
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point lastShape{};
+    const Vertices* lastSent = nullptr;
+    const ProgressCallback progress = [&](const Progress& p) {
+      token.throwIfCancelled();
+      if (!p.vertices || p.vertices.get() == lastSent) return;
+      const Clock::time_point now = Clock::now();
+      if (!p.stageFinished && now - lastShape < shapeInterval_) return;
+      lastShape = now;
+      lastSent = p.vertices.get();
+      emit shapeReady(job.id, p.stage, p.stageFinished, p.vertices);
+    };
+    auto output = std::make_shared<PredictionOutput>();
+    output->id = job.id;
+    output->result = job.predictor->predict(job.targets, job.parameters, progress, token);
+    if (job.measurer) {
+      output->linearisations.reserve(static_cast<std::size_t>(job.measurer->count()));
+      for (int i = 0; i < job.measurer->count(); ++i) {
+        token.throwIfCancelled();
+        output->linearisations.push_back(job.measurer->linearise(i, output->result.vertices));
+      }
+    }
+    count(&Counters::completed);
+    emit finished(std::move(output));
+  } catch (const Cancelled&) {
+    count(&Counters::cancelled);
+    emit cancelled(job.id);
+  } catch (const std::exception& e) {
+    count(&Counters::failed);
+    emit failed(job.id, QString::fromStdString(e.what()));
+  } catch (...) {
+    count(&Counters::failed);
+    emit failed(job.id, QStringLiteral("unknown error in the prediction"));
+  }
+}
+
+} // namespace mensura::ui

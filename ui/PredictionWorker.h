@@ -1,0 +1,95 @@
+#pragma once
+// Predictions off the GUI thread. One background thread runs one job at a time; request()
+// never blocks. While a slider is dragged requests coalesce: a request replaces the one waiting
+// (the latest value wins) and cancels the running job through its CancellationSource, so the
+// thread always moves on to the newest targets. Shapes are reported as the stages produce them
+// (feature analysis at once, then stage 1 and stage 2, with intermediate shapes at most every
+// `shapeInterval`), then the result with the overlays' linearisations of the final shape.
+// A failure is reported as a message; nothing thrown in the thread escapes it.
+
+#include "core/common/Cancellation.h"
+#include "core/fit/Predictor.h"
+#include "core/measure/Linearisation.h"
+#include "core/measure/Measurer.h"
+
+#include <QObject>
+
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+namespace mensura::ui {
+
+// What a finished job hands back.
+struct PredictionOutput {
+  quint64 id = 0;
+  PredictionResult result;
+  std::vector<Linearisation> linearisations; // of every measurement, on result.vertices
+};
+
+class PredictionWorker : public QObject {
+  Q_OBJECT
+public:
+  explicit PredictionWorker(QObject* parent = nullptr);
+  ~PredictionWorker() override; // cancels the running job and joins the thread
+
+  // The model used from the next job on (a running job is cancelled). Both may be null.
+  void setModel(std::shared_ptr<const Predictor> predictor,
+                std::shared_ptr<const Measurer> measurer);
+
+  // Queues a prediction and returns its id (increasing). Replaces a queued one, cancels the
+  // running one.
+  quint64 request(const Targets& targets, const PredictionParameters& parameters);
+  // Cancels the running and the queued job.
+  void cancelAll();
+
+  // Minimum time between two intermediate shapes (stage ends are always reported).
+  void setShapeInterval(std::chrono::milliseconds interval) { shapeInterval_ = interval; }
+
+  struct Counters {
+    int requested = 0, started = 0, completed = 0, cancelled = 0, failed = 0;
+  };
+  Counters counters() const;
+  bool idle() const; // nothing running, nothing queued
+
+signals:
+  // A shape of job `id`; final == true for the last report of a stage.
+  void shapeReady(quint64 id, mensura::Stage stage, bool stageFinished,
+                  std::shared_ptr<const mensura::Vertices> vertices);
+  void finished(std::shared_ptr<const mensura::ui::PredictionOutput> output);
+  void failed(quint64 id, QString message);
+  void cancelled(quint64 id);
+
+private:
+  struct Job {
+    quint64 id = 0;
+    Targets targets;
+    PredictionParameters parameters;
+    std::shared_ptr<const Predictor> predictor;
+    std::shared_ptr<const Measurer> measurer;
+  };
+  void run();
+  void execute(const Job& job, const CancellationToken& token);
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<Job> queued_;
+  std::optional<CancellationSource> running_; // of the job in progress
+  bool stop_ = false;
+  quint64 nextId_ = 1;
+  std::shared_ptr<const Predictor> predictor_;
+  std::shared_ptr<const Measurer> measurer_;
+  Counters counters_;
+  std::chrono::milliseconds shapeInterval_{100};
+  std::thread thread_;
+};
+
+} // namespace mensura::ui
+
+Q_DECLARE_METATYPE(mensura::Stage)
+Q_DECLARE_METATYPE(std::shared_ptr<const mensura::Vertices>)
+Q_DECLARE_METATYPE(std::shared_ptr<const mensura::ui::PredictionOutput>)

@@ -1,0 +1,79 @@
+#pragma once
+// The 3D view of the designer: a Qt6 QOpenGLWidget hosting VTK's vtkGenericOpenGLRenderWindow
+// (Debian's VTK Qt widget is built for Qt5, see docs/qt6-vtk-on-debian.md), showing a
+// render::BodyScene. Trackball rotate (left drag), pan (middle or shift+left), zoom (right drag,
+// wheel); a click near a drawn measurement picks it. VTK draws only inside paintGL.
+
+#include "render/BodyScene.h"
+
+#include <vtkNew.h>
+
+#include <QOpenGLWidget>
+#include <QPoint>
+
+class vtkGenericOpenGLRenderWindow;
+class vtkGenericRenderWindowInteractor;
+class vtkObject;
+
+namespace mensura::ui {
+
+class Viewport : public QOpenGLWidget {
+  Q_OBJECT
+public:
+  explicit Viewport(QWidget* parent = nullptr);
+  ~Viewport() override;
+
+  render::BodyScene& scene() { return scene_; }
+
+  // Aims the camera (at the current widget size) and repaints.
+  void setView(render::View view);
+  void resetView() { setView(render::View::Front); }
+  // Call after changing the scene; schedules a repaint.
+  void refresh() { update(); }
+  // Frames drawn so far (paintGL calls), for tests and latency measurement.
+  long framesDrawn() const { return framesDrawn_; }
+
+  QSize sizeHint() const override { return {640, 800}; }
+
+signals:
+  // A click (press and release without dragging) within a few pixels of a drawn measurement.
+  void measurementPicked(int measurement);
+  // Emitted at the end of every paintGL, after the frame is in Qt's framebuffer.
+  void frameDrawn();
+
+protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+
+private:
+  void onMakeCurrent(vtkObject*, unsigned long, void*);
+  void onIsCurrent(vtkObject*, unsigned long, void* callData);
+  void onFrame(vtkObject*, unsigned long, void*);
+  void onInteractorRender(vtkObject*, unsigned long, void*);
+  void releaseGraphics();
+  void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
+  double aspect() const;
+
+  render::BodyScene scene_;
+  vtkNew<vtkGenericOpenGLRenderWindow> window_;
+  vtkNew<vtkGenericRenderWindowInteractor> interactor_;
+  QMetaObject::Connection contextDestroyed_;
+  bool inPaint_ = false;
+  bool viewPending_ = true; // aim the camera once the first size is known
+  render::View pendingView_ = render::View::Front;
+  // The camera is a standard view the user has not moved since: it is re-aimed when the
+  // widget is resized, so the body stays framed.
+  bool cameraIsPreset_ = true;
+  QPoint pressPosition_;
+  bool dragged_ = false;
+  long framesDrawn_ = 0;
+};
+
+} // namespace mensura::ui
