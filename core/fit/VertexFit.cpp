@@ -70,6 +70,8 @@ public:
   Step(const VertexFit& fit, const Vertices& x) : fit_(fit), energy_(fit.energy_) {
     const Vertices positions = energy_.gather(x);
     energy_.residuals(positions, residuals_);
+    chooseDamping();
+    chooseRegion();
     factoriseLocal();
   }
 
@@ -78,7 +80,7 @@ public:
     const double lambda = fit_.lambda_;
     fit_.smoothness_.applyLaplacian(v, out);
     out *= 4.0 * lambda;
-    out += (damping() * v);
+    out += damping_ * v;
     const std::vector<int>& mesh = energy_.vertices();
     const auto& terms = energy_.terms();
     for (std::size_t e = 0; e < terms.size(); ++e) {
@@ -95,14 +97,13 @@ public:
 
   // B r: the local system solved on the touched vertices, zero elsewhere.
   void applyLocal(const Vertices& r, Vertices& out) {
-    const std::vector<int>& mesh = energy_.vertices();
-    localRhs_.resize(3 * Eigen::Index(mesh.size()));
-    for (std::size_t i = 0; i < mesh.size(); ++i)
-      localRhs_.segment<3>(3 * Eigen::Index(i)) = r.row(mesh[i]).transpose();
+    localRhs_.resize(3 * Eigen::Index(region_.size()));
+    for (std::size_t i = 0; i < region_.size(); ++i)
+      localRhs_.segment<3>(3 * Eigen::Index(i)) = r.row(region_[i]).transpose();
     localSolution_ = local_.solve(localRhs_);
     out.setZero(r.rows(), 3);
-    for (std::size_t i = 0; i < mesh.size(); ++i)
-      out.row(mesh[i]) = localSolution_.segment<3>(3 * Eigen::Index(i)).transpose();
+    for (std::size_t i = 0; i < region_.size(); ++i)
+      out.row(region_[i]) = localSolution_.segment<3>(3 * Eigen::Index(i)).transpose();
   }
 
   // M^-1 r = B r + (I - B H) lambda^-1 F^-1 (I - H B) r.
@@ -119,25 +120,37 @@ public:
   }
 
 private:
-  double damping() const {
-    return std::max(fit_.lambda_, 1e-12) * SmoothnessSolver::shift;
+  // A Levenberg-Marquardt damping that only regularises the directions no energy sees (the
+  // translations, and with lambda = 0 every untouched or sliding direction); it changes the
+  // steps, not the minimiser. With smoothness it must equal the shift inside F: a larger one
+  // would dwarf the smoothest Laplacian modes in H but not in the global solve, and CG would
+  // then need ten times the iterations.
+  void chooseDamping() {
+    double stiffest = 0.0;
+    for (const MeasurementEnergy::Residual& r : residuals_)
+      stiffest = std::max(stiffest, 2.0 * (1.0 - fit_.lambda_) * r.dd.squaredNorm());
+    damping_ = fit_.lambda_ > 0.0 ? fit_.lambda_ * SmoothnessSolver::shift : 1e-9 * stiffest;
   }
 
-  // H restricted to the touched vertices: the smoothness among them and all of J^T J.
+  // The local region: the touched vertices, in the energy's compact order.
+  void chooseRegion() {
+    region_ = energy_.vertices();
+    regionIndex_.assign(std::size_t(fit_.topology_.vertexCount()), -1);
+    for (std::size_t i = 0; i < region_.size(); ++i)
+      regionIndex_[std::size_t(region_[i])] = static_cast<int>(i);
+  }
+
+  // H restricted to the local region: the smoothness among its vertices and all of J^T J.
   void factoriseLocal() {
     const double lambda = fit_.lambda_;
-    const std::vector<int>& mesh = energy_.vertices();
-    std::vector<int> compact(std::size_t(fit_.topology_.vertexCount()), -1);
-    for (std::size_t i = 0; i < mesh.size(); ++i)
-      compact[std::size_t(mesh[i])] = static_cast<int>(i);
     std::vector<Eigen::Triplet<double>> entries;
-    for (std::size_t i = 0; i < mesh.size(); ++i) {
-      const auto ring = fit_.topology_.neighbours(mesh[i]);
-      const double diagonal = 4.0 * lambda * double(ring.size()) + damping();
+    for (std::size_t i = 0; i < region_.size(); ++i) {
+      const auto ring = fit_.topology_.neighbours(region_[i]);
+      const double diagonal = 4.0 * lambda * double(ring.size()) + damping_;
       for (int c = 0; c < 3; ++c)
         entries.emplace_back(int(3 * i) + c, int(3 * i) + c, diagonal);
       for (const int w : ring)
-        if (const int j = compact[std::size_t(w)]; j >= 0)
+        if (const int j = regionIndex_[std::size_t(w)]; j >= 0)
           for (int c = 0; c < 3; ++c)
             entries.emplace_back(int(3 * i) + c, 3 * j + c, -4.0 * lambda);
     }
@@ -156,7 +169,7 @@ private:
                                    3 * t.vertex[std::size_t(l)] + b, w * uu(a, b));
         }
     }
-    const int n = 3 * static_cast<int>(mesh.size());
+    const int n = 3 * static_cast<int>(region_.size());
     Eigen::SparseMatrix<double> h(n, n);
     h.setFromTriplets(entries.begin(), entries.end());
     local_.compute(h);
@@ -167,7 +180,10 @@ private:
   const VertexFit& fit_;
   const MeasurementEnergy& energy_;
   std::vector<MeasurementEnergy::Residual> residuals_;
+  double damping_ = 0.0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> local_;
+  std::vector<int> region_;      // mesh vertices of the local solve
+  std::vector<int> regionIndex_; // mesh vertex -> position in region_, or -1
   Eigen::VectorXd localRhs_, localSolution_;
   Vertices hz_, global_, correction_; // scratch of precondition()
 };

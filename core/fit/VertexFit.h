@@ -29,7 +29,7 @@ namespace mensura {
 
 struct GaussNewtonSettings {
   int maxCgIterations = 20;          // per step
-  double cgTolerance = 1e-1;         // relative, in the preconditioner's norm
+  double cgTolerance = 1e-2;         // relative, in the preconditioner's norm
   int maxLineSearchHalvings = 30;
 };
 

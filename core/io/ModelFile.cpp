@@ -246,6 +246,9 @@ private:
     const auto rows = scalar<std::uint64_t>();
     const auto cols = scalar<std::uint64_t>();
     using Scalar = typename Matrix::Scalar;
+    // Eigen's sizes are signed: past INT32_MAX even an empty (0 x n) matrix is corruption.
+    if (rows > INT32_MAX || cols > INT32_MAX)
+      fail("is corrupt: a " + std::to_string(rows) + " x " + std::to_string(cols) + " matrix");
     const std::uint64_t left = (end_ - at_) / sizeof(Scalar);
     if (rows > left || (rows != 0 && cols > left / rows))
       fail("is truncated or corrupt: a " + std::to_string(rows) + " x " + std::to_string(cols) +

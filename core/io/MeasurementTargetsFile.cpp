@@ -1,0 +1,109 @@
+#include "core/io/MeasurementTargetsFile.h"
+
+#include "core/common/InputError.h"
+#include "core/population/BodyMeasurements.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace mensura {
+namespace {
+
+std::string validNames(const MeasurementSet& set) {
+  std::string names;
+  for (const MeasurementDefinition& m : set.measurements)
+    names += (names.empty() ? "" : ", ") + m.name;
+  return names;
+}
+
+std::string millimetres(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v << " mm";
+  return out.str();
+}
+
+// Why a value in mm cannot be a target of measurement i, or "" when it can.
+std::string implausibility(double mm, int i, const MeasurementStatistics* statistics) {
+  if (!(mm > 0.0)) return "must be positive";
+  if (mm > maxBodyMeasurementMm)
+    return "is absurd for a body measurement (" + millimetres(mm) + ", more than 3 m)";
+  if (statistics) {
+    const double lo = 0.5 * statistics->min(i), hi = 2.0 * statistics->max(i);
+    if (mm < lo || mm > hi)
+      return "is absurd for this model (" + millimetres(mm) + "; its training subjects range " +
+             millimetres(statistics->min(i)) + " to " + millimetres(statistics->max(i)) + ")";
+  }
+  return "";
+}
+
+} // namespace
+
+Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& set,
+                                const MeasurementStatistics* statistics) {
+  const JsonNode root = doc.root();
+  root.allowOnly({"units", "values"});
+  const std::string& units = root.get("units").asOneOf({"mm", "cm", "m", "in"});
+  const double toMm = units == "mm" ? 1.0 : units == "cm" ? 10.0 : units == "m" ? 1000.0 : 25.4;
+  const JsonNode values = root.get("values");
+  if (values.type() != JsonValue::Type::Object) values.fail("must be an object of name: value");
+  Targets targets(set.measurements.size());
+  for (const auto& [name, node] : values.members()) {
+    const int i = set.indexOf(name);
+    if (i < 0)
+      node.fail("is not a measurement of this model; valid names: " + validNames(set));
+    if (node.type() != JsonValue::Type::Number)
+      node.fail("must be a number (in " + units + "), not " + toString(node.type()));
+    const double mm = node.asNumber() * toMm;
+    if (const std::string why = implausibility(mm, i, statistics); !why.empty()) node.fail(why);
+    targets[std::size_t(i)] = mm;
+  }
+  return targets;
+}
+
+Targets readMeasurementTargetsFile(const std::filesystem::path& file, const MeasurementSet& set,
+                                   const MeasurementStatistics* statistics,
+                                   const Limits& limits) {
+  return parseMeasurementTargets(readJsonFile(file, limits), set, statistics);
+}
+
+JsonValue measurementTargetsToJson(const Targets& targets, const MeasurementSet& set) {
+  JsonValue doc = JsonValue::object();
+  doc.set("units", "mm");
+  JsonValue& values = doc.set("values", JsonValue::object());
+  for (std::size_t i = 0; i < targets.size() && i < set.measurements.size(); ++i)
+    if (targets[i]) values.set(set.measurements[i].name, *targets[i]);
+  return doc;
+}
+
+std::string ansurColumnOf(const MeasurementDefinition& measurement) {
+  if (!measurement.ansurColumn.empty()) return measurement.ansurColumn;
+  const BodyMeasurementInfo* info = findBodyMeasurement(measurement.name);
+  return info ? info->ansurColumn : std::string();
+}
+
+Targets targetsFromCsvRow(const CsvTable& table, std::size_t row, const MeasurementSet& set,
+                          const MeasurementStatistics* statistics) {
+  if (row >= table.rowCount())
+    throw InputError(table.source(), "has " + std::to_string(table.rowCount()) +
+                                         " data rows; row " + std::to_string(row + 1) +
+                                         " does not exist");
+  Targets targets(set.measurements.size());
+  for (std::size_t i = 0; i < set.measurements.size(); ++i) {
+    const std::string column = ansurColumnOf(set.measurements[i]);
+    if (column.empty()) continue;
+    const auto c = table.findColumn(column);
+    if (!c) continue;
+    const std::string& cell = table.cell(row, *c);
+    if (cell.find_first_not_of(" \t") == std::string::npos) continue; // blank: not measured
+    const double mm = table.number(row, *c);
+    if (const std::string why = implausibility(mm, int(i), statistics); !why.empty())
+      throw InputError(table.source(),
+                       "column \"" + column + "\" (" + set.measurements[i].name + ") " + why,
+                       table.line(row));
+    targets[i] = mm;
+  }
+  return targets;
+}
+
+} // namespace mensura

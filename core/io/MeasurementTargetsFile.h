@@ -1,0 +1,48 @@
+#pragma once
+// A designer's measurements as input to a prediction, from a file:
+//
+//   {"units": "mm", "values": {"stature": 1755, "chest_circumference": 1010}}
+//
+// "units" is one of "mm", "cm", "m", "in" (values are converted to mm); "values" names any
+// subset of the model's measurements, the rest are inferred. Or from one row of an ANSUR II
+// style CSV (mm), through each measurement's ANSUR column (MeasurementDefinition::ansurColumn,
+// else the catalogue's in core/population/BodyMeasurements.h); a blank cell leaves it unset.
+//
+// Every error is one InputError line naming the file (and the line): an unknown measurement
+// (with the list of valid names), a value that is not a number, not positive, absurd (over
+// 3 m, or far outside the training range when the statistics are given), unknown units.
+
+#include "core/common/Limits.h"
+#include "core/fit/Prediction.h"
+#include "core/io/CsvTable.h"
+#include "core/io/Json.h"
+#include "core/measure/MeasurementDefinition.h"
+#include "core/model/Model.h"
+
+#include <filesystem>
+
+namespace mensura {
+
+// The largest value accepted for any body measurement, in mm.
+inline constexpr double maxBodyMeasurementMm = 3000.0;
+
+// statistics: in, optional: values below half the training minimum or above twice the training
+// maximum are refused as absurd.
+Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& set,
+                                const MeasurementStatistics* statistics = nullptr);
+Targets readMeasurementTargetsFile(const std::filesystem::path& file, const MeasurementSet& set,
+                                   const MeasurementStatistics* statistics = nullptr,
+                                   const Limits& limits = defaultLimits);
+
+// {"units":"mm","values":{...}} with the set values, in model order.
+JsonValue measurementTargetsToJson(const Targets& targets, const MeasurementSet& set);
+
+// The ANSUR II column a measurement reads in a CSV, or "" when it has none.
+std::string ansurColumnOf(const MeasurementDefinition& measurement);
+
+// row: in, 0-based data row of `table`. Throws InputError naming the file, line and column.
+// A measurement whose column the table lacks is left unset.
+Targets targetsFromCsvRow(const CsvTable& table, std::size_t row, const MeasurementSet& set,
+                          const MeasurementStatistics* statistics = nullptr);
+
+} // namespace mensura
