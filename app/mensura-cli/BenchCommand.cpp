@@ -12,6 +12,7 @@ namespace mensura::cli {
 int runBenchMeasure(int argc, char** argv); // BenchMeasure.cpp
 int runBenchLoad(int argc, char** argv);    // BenchLoad.cpp
 int runBenchMeshIo(int argc, char** argv);  // BenchMeshIo.cpp
+int runBenchPipeline(int argc, char** argv); // BenchPipeline.cpp
 
 namespace {
 struct Suite {
@@ -24,6 +25,8 @@ constexpr Suite suites[] = {
     {"load", "load a registered training set (300 x 30k synthetic by default)", runBenchLoad},
     {"measure", "measureAll, linearise and gradient per measurement kind", runBenchMeasure},
     {"mesh-io", "read and write OBJ/PLY: file, parse, validate, encode, atomic write", runBenchMeshIo},
+    {"pipeline", "predict: feature analysis, stage 1, stage 2 against mesh size and measurements",
+     runBenchPipeline},
 };
 } // namespace
 

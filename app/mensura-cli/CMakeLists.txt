@@ -8,6 +8,7 @@ add_executable(mensura-cli
   BenchMeasure.cpp
   BenchLoad.cpp
   BenchMeshIo.cpp
+  TrainCommand.cpp PredictCommand.cpp BenchPipeline.cpp
 )
 target_link_libraries(mensura-cli PRIVATE mensura_core mensura_warnings)
 if(TARGET mensura_render) # not in GUI-less builds (the fuzz preset)

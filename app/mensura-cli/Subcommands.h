@@ -13,6 +13,8 @@ struct Subcommand {
 int runMeasure(int argc, char** argv);
 int runBench(int argc, char** argv);
 int runImportMakeHuman(int argc, char** argv);
+int runTrain(int argc, char** argv);
+int runPredict(int argc, char** argv);
 #ifdef MENSURA_CLI_HAS_RENDER
 int runRender(int argc, char** argv);
 #endif
@@ -23,6 +25,9 @@ inline constexpr Subcommand subcommands[] = {
     {"bench", "time the core: loading, measuring, predicting (medians)", runBench},
     {"import-makehuman", "write a training set of adults from MakeHuman's CC0 body and targets",
      runImportMakeHuman},
+    {"train", "build a model (PCA shape space, feature analysis) from a training set", runTrain},
+    {"predict", "predict a body from measurements (JSON or ANSUR CSV rows) with a model",
+     runPredict},
 #ifdef MENSURA_CLI_HAS_RENDER
     {"render", "render meshes offscreen to a PNG (views side by side; needs an X display)",
      runRender},

@@ -1,0 +1,195 @@
+// mensura-cli bench --suite pipeline: the speed goals of issue 4 (one core: feature analysis
+// <= 5 ms, stage 1 <= 100 ms, the whole prediction <= 1 s at 60k triangles), as medians per
+// stage against the mesh size and the number of measurements given.
+//
+// By default on synthetic populations: the closed body-sized test mesh at each size, deformed
+// per subject by 40 smooth random modes plus a little noise (so the PCA keeps n - 1
+// components, as with real scans), measured with the body-like set of 30 measurements; the
+// targets are those of held-out subjects, the first K measurements given and the rest
+// inferred. With --model, a trained model instead, with targets from its training rows.
+#include "Benchmark.h"
+#include "CommandLine.h"
+
+#include "core/fit/Predictor.h"
+#include "core/io/ModelFile.h"
+#include "core/measure/Measurer.h"
+#include "core/measure/SyntheticMeasurementSet.h"
+#include "core/mesh/AnalyticShapes.h"
+#include "core/model/Training.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace mensura::cli {
+namespace {
+
+std::vector<int> integers(const std::string& text, const char* option) {
+  std::vector<int> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const int v = std::stoi(item, &used);
+      if (used != item.size() || v <= 0) throw std::invalid_argument(item);
+      out.push_back(v);
+    } catch (const std::exception&) {
+      throw UsageError(std::string("--") + option + " needs positive integers, comma separated");
+    }
+  }
+  if (out.empty()) throw UsageError(std::string("--") + option + " is empty");
+  return out;
+}
+
+// Subject i of the synthetic population: 40 smooth modes in height and angle about the axis,
+// with amplitudes falling off like real shape variation, plus 0.05 mm of per-vertex noise.
+Vertices syntheticSubject(const Vertices& base, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  const double height = base.col(1).maxCoeff();
+  std::vector<double> a(40);
+  for (std::size_t j = 0; j < a.size(); ++j)
+    a[j] = normal(rng) * 0.06 / (1.0 + 0.3 * double(j));
+  const double stretch = 1.0 + 0.04 * normal(rng);
+  Vertices v = base;
+  for (Eigen::Index r = 0; r < v.rows(); ++r) {
+    const double t = base(r, 1) / height, angle = std::atan2(base(r, 2), base(r, 0));
+    double radial = 1.0;
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      const double k = double(1 + j / 5), m = double(j % 5);
+      radial += a[j] * std::sin(M_PI * k * t + 0.7 * double(j)) * std::cos(m * angle + double(j));
+    }
+    v(r, 0) = base(r, 0) * radial + 0.05 * normal(rng);
+    v(r, 2) = base(r, 2) * radial + 0.05 * normal(rng);
+    v(r, 1) = base(r, 1) * stretch + 0.05 * normal(rng);
+  }
+  return v;
+}
+
+struct Case {
+  std::shared_ptr<const Model> model;
+  std::vector<Eigen::VectorXd> targets; // full measurement vectors of subjects not trained on
+  double trainSeconds = 0.0;
+};
+
+Case syntheticCase(int triangles, int subjects, int heldOut) {
+  Case c;
+  TrainingSet set;
+  set.name = "synthetic ";
+  set.name += std::to_string(triangles);
+  set.templateMesh = bodySizedTestMesh(std::max(1000, triangles / 2));
+  set.measurementSet = syntheticMeasurementSet(set.templateMesh);
+  for (int i = 0; i < subjects; ++i) {
+    std::string id = "s"; // (not "s" + ...: GCC 12 warns falsely, bug 105329)
+    id += std::to_string(i);
+    set.subjects.push_back({id, syntheticSubject(set.templateMesh.vertices, unsigned(i)), {}});
+  }
+  const auto start = std::chrono::steady_clock::now();
+  c.model = std::make_shared<const Model>(trainModel(set));
+  c.trainSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Measurer measurer(c.model->faces, c.model->measurementSet);
+  for (int i = 0; i < heldOut; ++i)
+    c.targets.push_back(measurer.measureAll(
+        syntheticSubject(set.templateMesh.vertices, unsigned(1000000 + i))));
+  return c;
+}
+
+struct Medians {
+  double fa = 0, stage1 = 0, stage2 = 0, total = 0;
+  int it1 = 0, it2 = 0;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+Medians timePredictions(const Predictor& predictor, const Case& c, int given, int repeats,
+                        const PredictionParameters& p) {
+  std::vector<double> fa, s1, s2, total, it1, it2;
+  for (int r = -1; r < repeats; ++r) { // r = -1: warm-up
+    const Eigen::VectorXd& full = c.targets[std::size_t(std::max(r, 0)) % c.targets.size()];
+    Targets t(std::size_t(full.size()));
+    for (int i = 0; i < std::min<int>(given, int(full.size())); ++i)
+      t[std::size_t(i)] = full(i);
+    const auto start = std::chrono::steady_clock::now();
+    const PredictionResult res = predictor.predict(t, p);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (r < 0) continue;
+    fa.push_back(res.featureAnalysis.milliseconds);
+    s1.push_back(res.stage1.milliseconds);
+    s2.push_back(res.stage2.milliseconds);
+    total.push_back(ms);
+    it1.push_back(res.stage1.iterations);
+    it2.push_back(res.stage2.iterations);
+  }
+  return {median(fa), median(s1), median(s2), median(total), int(median(it1)), int(median(it2))};
+}
+
+} // namespace
+
+int runBenchPipeline(int argc, char** argv) {
+  CommandLine cl("mensura-cli bench --suite pipeline",
+                 "time feature analysis, stage 1 and stage 2 (medians) against the mesh size and\n"
+                 "the number of measurements given, on synthetic populations or a trained model");
+  cl.option("triangles", "T1,T2,..", "synthetic mesh sizes", "10000,30000,60000")
+      .option("subjects", "N", "synthetic training subjects (the PCA keeps N - 1 components)",
+              "200")
+      .option("measurements", "K1,K2,..", "measurements given (of 30; the rest inferred)",
+              "5,15,30")
+      .option("repeats", "R", "timed predictions per case (after one warm-up)", "5")
+      .option("solver", "gn|lbfgs", "stage-2 solver", "gn")
+      .option("method", "fa|pca|full", "stages to run", "full")
+      .option("model", "MODEL", "time this trained model instead (targets: its training rows)");
+  if (!cl.parse(argc, argv)) return 0;
+  const std::vector<int> givens = integers(cl.text("measurements"), "measurements");
+  const int repeats = cl.integer("repeats");
+  if (repeats < 1) throw UsageError("--repeats must be at least 1");
+  PredictionParameters p;
+  p.stage2Solver = cl.text("solver") == "lbfgs" ? Stage2Solver::Lbfgs : Stage2Solver::GaussNewton;
+  const std::string method = cl.text("method");
+  p.method = method == "fa" ? Method::FeatureAnalysis : method == "pca" ? Method::Pca : Method::Full;
+
+  std::vector<Case> cases;
+  if (cl.given("model")) {
+    Case c;
+    c.model = std::make_shared<const Model>(readModel(cl.text("model")));
+    for (Eigen::Index i = 0; i < std::min<Eigen::Index>(c.model->trainingMeasurements.rows(), 10);
+         ++i)
+      c.targets.push_back(c.model->trainingMeasurements.row(i).transpose());
+    cases.push_back(std::move(c));
+  } else {
+    for (const int t : integers(cl.text("triangles"), "triangles")) {
+      std::fprintf(stderr, "training a synthetic model at %d triangles...\n", t);
+      cases.push_back(syntheticCase(t, cl.integer("subjects"), 5));
+    }
+  }
+
+  std::printf("stage-2 solver %s, method %s, %d timed predictions per row (medians, ms)\n\n",
+              p.stage2Solver == Stage2Solver::GaussNewton ? "gauss-newton" : "lbfgs",
+              method.c_str(), repeats);
+  std::printf("%9s %8s %4s %5s | %8s %9s %5s %9s %5s %9s | %10s %7s\n", "triangles", "vertices",
+              "k", "given", "fa", "stage 1", "it", "stage 2", "it", "total", "us/vertex",
+              "train s");
+  for (const Case& c : cases) {
+    const Predictor predictor(c.model, p.method == Method::Full);
+    for (const int given : givens) {
+      const Medians m = timePredictions(predictor, c, given, repeats, p);
+      std::printf("%9d %8d %4d %5d | %8.2f %9.1f %5d %9.1f %5d %9.1f | %10.2f %7.1f\n",
+                  int(c.model->faces.rows()), c.model->vertexCount(), c.model->componentCount(),
+                  std::min(given, c.model->measurementCount()), m.fa, m.stage1, m.it1, m.stage2,
+                  m.it2, m.total, 1000.0 * m.total / c.model->vertexCount(), c.trainSeconds);
+    }
+  }
+  std::printf("\nLinear growth shows as a constant us/vertex down a column of equal 'given'.\n");
+  return 0;
+}
+
+} // namespace mensura::cli

@@ -1,0 +1,248 @@
+// mensura-cli predict: a body from measurements (paper §3.3-§4) with a trained model.
+//   --measurements M.json            {"units":"mm","values":{"stature":1755,...}}
+//   --csv FILE --row N               one ANSUR II style row, through the ANSUR column mapping
+//   --csv FILE --all --out-dir DIR   every row, in parallel over the cores
+// --report R.json: per measurement the target (or "inferred"), the value after feature
+// analysis, after stage 1 and at the end, the final absolute error; the time and iterations of
+// each stage and the Mahalanobis distance of the result's projection onto the PCA space.
+#include "CommandLine.h"
+#include "Subcommands.h"
+
+#include "core/common/InputError.h"
+#include "core/fit/Predictor.h"
+#include "core/io/CsvTable.h"
+#include "core/io/Json.h"
+#include "core/io/MeasurementTargetsFile.h"
+#include "core/io/MeshFile.h"
+#include "core/io/ModelFile.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+namespace mensura::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* methodName(Method m) {
+  return m == Method::FeatureAnalysis ? "fa" : m == Method::Pca ? "pca" : "full";
+}
+
+PredictionParameters parameters(const CommandLine& cl) {
+  PredictionParameters p;
+  const std::string method = cl.text("method");
+  if (method == "fa") p.method = Method::FeatureAnalysis;
+  else if (method == "pca") p.method = Method::Pca;
+  else if (method == "full") p.method = Method::Full;
+  else throw UsageError("--method must be fa, pca or full, not '" + method + "'");
+  const std::string solver = cl.text("solver");
+  if (solver == "gn" || solver == "gauss-newton") p.stage2Solver = Stage2Solver::GaussNewton;
+  else if (solver == "lbfgs") p.stage2Solver = Stage2Solver::Lbfgs;
+  else throw UsageError("--solver must be gn or lbfgs, not '" + solver + "'");
+  p.l = cl.number("l");
+  if (!(p.l > 0.0)) throw UsageError("--l must be positive");
+  p.lambda = cl.number("lambda");
+  if (!(p.lambda >= 0.0 && p.lambda < 1.0)) throw UsageError("--lambda must be in [0, 1)");
+  p.s = cl.integer("s");
+  if (p.s < 1) throw UsageError("--s must be at least 1");
+  p.maxIterations = cl.integer("iterations");
+  if (p.maxIterations < 0) throw UsageError("--iterations must not be negative");
+  return p;
+}
+
+JsonValue reportOf(const Model& model, const PredictionParameters& p, const PredictionResult& r,
+                   const std::string& source) {
+  JsonValue doc = JsonValue::object();
+  doc.set("model", model.name);
+  doc.set("input", source);
+  doc.set("method", methodName(r.method));
+  JsonValue& par = doc.set("parameters", JsonValue::object());
+  par.set("l", p.l);
+  par.set("lambda", p.lambda);
+  par.set("s", p.s);
+  par.set("maxIterations", p.maxIterations);
+  par.set("stage2Solver", p.stage2Solver == Stage2Solver::GaussNewton ? "gauss-newton" : "lbfgs");
+  doc.set("units", "mm");
+  JsonValue& list = doc.set("measurements", JsonValue::array());
+  for (std::size_t i = 0; i < r.measurements.size(); ++i) {
+    const MeasurementOutcome& o = r.measurements[i];
+    const MeasurementDefinition& m = model.measurementSet.measurements[i];
+    JsonValue& e = list.push(JsonValue::object());
+    e.set("name", m.name);
+    e.set("kind", toString(m.kind()));
+    if (o.inferred) {
+      e.set("target", "inferred");
+      e.set("inferredValue", o.target);
+    } else {
+      e.set("target", o.target);
+    }
+    e.set("afterFeatureAnalysis", o.afterFeatureAnalysis);
+    e.set("afterStage1", o.afterStage1);
+    e.set("final", o.achieved);
+    if (!o.inferred) e.set("absError", std::abs(o.error()));
+  }
+  JsonValue& stages = doc.set("stages", JsonValue::object());
+  const auto stage = [&](const char* name, const StageReport& s) {
+    JsonValue& v = stages.set(name, JsonValue::object());
+    v.set("ms", s.milliseconds);
+    v.set("iterations", s.iterations);
+    v.set("finalEnergy", s.finalEnergy);
+  };
+  stage("featureAnalysis", r.featureAnalysis);
+  stage("stage1", r.stage1);
+  stage("stage2", r.stage2);
+  doc.set("mahalanobis", r.mahalanobis);
+  return doc;
+}
+
+void printSummary(const Model& model, const PredictionResult& r) {
+  std::printf("%-30s %10s %10s %10s %10s %9s\n", "measurement", "target", "fa", "stage 1",
+              "final", "error");
+  for (std::size_t i = 0; i < r.measurements.size(); ++i) {
+    const MeasurementOutcome& o = r.measurements[i];
+    std::printf("%-30s %10.2f%s %10.2f %10.2f %10.3f", model.measurementSet.measurements[i].name.c_str(),
+                o.target, o.inferred ? "*" : " ", o.afterFeatureAnalysis, o.afterStage1,
+                o.achieved);
+    if (o.inferred) std::printf(" %9s\n", "inferred");
+    else std::printf(" %9.4f\n", o.error());
+  }
+  std::printf("(* inferred from the given ones)\nfeature analysis %.1f ms, stage 1 %.1f ms "
+              "(%d iterations), stage 2 %.1f ms (%d iterations); Mahalanobis distance %.2f\n",
+              r.featureAnalysis.milliseconds, r.stage1.milliseconds, r.stage1.iterations,
+              r.stage2.milliseconds, r.stage2.iterations, r.mahalanobis);
+}
+
+// A file name from a CSV id cell: letters, digits, '-', '_' and '.', else '_'.
+std::string safeName(const std::string& id) {
+  std::string s;
+  for (const char c : id)
+    s += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  return s.empty() || s == "." || s == ".." ? "row" : s;
+}
+
+int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
+               const PredictionParameters& p) {
+  const CsvTable table = CsvTable::read(cl.required("csv"));
+  const fs::path dir = cl.required("out-dir");
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw InputError(dir.string(), "cannot be created: " + error.message());
+  const std::string format = cl.text("format");
+  if (format != "ply" && format != "obj") throw UsageError("--format must be ply or obj");
+  const auto idColumn = table.findColumn("subjectid");
+  const std::size_t rows = table.rowCount();
+  // Read every row first, so a bad cell stops the run before any work.
+  std::vector<Targets> targets;
+  for (std::size_t row = 0; row < rows; ++row)
+    targets.push_back(
+        targetsFromCsvRow(table, row, model->measurementSet, &model->measurementStatistics));
+
+  const Predictor predictor(model, false); // stage 2 factorises once, on first use
+  std::vector<JsonValue> reports(rows);
+  std::vector<std::exception_ptr> failures(rows);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex printing;
+  const auto work = [&] {
+    for (std::size_t row = next++; row < rows; row = next++) {
+      try {
+        const PredictionResult r = predictor.predict(targets[row], p);
+        const std::string name =
+            (idColumn ? safeName(table.cell(row, *idColumn)) : "row-" + std::to_string(row + 1)) +
+            "." + format;
+        writeMesh(dir / name, {r.vertices, model->faces});
+        reports[row] = reportOf(*model, p, r, table.source() + " row " + std::to_string(row + 1));
+        reports[row].set("mesh", (dir / name).string());
+      } catch (...) {
+        failures[row] = std::current_exception();
+      }
+      const std::lock_guard lock(printing);
+      std::fprintf(stderr, "\r%zu / %zu", ++done, rows);
+    }
+  };
+  const int threads = cl.integer("threads") > 0 ? cl.integer("threads")
+                                                : int(std::max(1u, std::thread::hardware_concurrency()));
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back(work);
+  }
+  std::fprintf(stderr, "\n");
+  for (const std::exception_ptr& f : failures)
+    if (f) std::rethrow_exception(f);
+  if (cl.given("report")) writeJsonFile(cl.text("report"), JsonValue(JsonValue::Array(reports)));
+  if (!cl.given("quiet")) std::printf("wrote %zu bodies to %s\n", rows, dir.string().c_str());
+  return 0;
+}
+
+} // namespace
+
+int runPredict(int argc, char** argv) {
+  CommandLine cl("mensura-cli predict",
+                 "predict a body with the given measurements (feature analysis, then the two\n"
+                 "refinement stages of Wuhrer & Shu); unset measurements are inferred");
+  cl.option("model", "MODEL", "model file from mensura-cli train")
+      .option("measurements", "M.json", "{\"units\":\"mm\",\"values\":{\"stature\":1755,...}}")
+      .option("csv", "FILE", "instead of --measurements: an ANSUR II style CSV (mm)")
+      .option("row", "N", "with --csv: the data row to use, 1 = the first after the header")
+      .flag("all", "with --csv: predict every row (needs --out-dir)")
+      .option("out", "BODY", "mesh to write, .obj or .ply")
+      .option("out-dir", "DIR", "with --all: folder for one mesh per row (named by subjectid)")
+      .option("format", "ply|obj", "with --all: mesh format", "ply")
+      .option("method", "fa|pca|full", "feature analysis only, + stage 1, or + stage 2", "full")
+      .option("l", "L", "clamp of the normalised PCA weights, in standard deviations", "3")
+      .option("lambda", "X", "weight of the smoothness energy in stage 2, in [0, 1)", "0.1")
+      .option("s", "S", "relinearisations (paths, hulls) per stage", "3")
+      .option("iterations", "N", "iteration limit per optimisation", "100")
+      .option("solver", "gn|lbfgs", "stage 2: Gauss-Newton or the paper's L-BFGS", "gn")
+      .option("report", "R.json", "write the per-measurement and per-stage report")
+      .option("threads", "N", "with --all: parallel predictions; 0 = one per core", "0")
+      .flag("quiet", "print nothing but errors");
+  if (!cl.parse(argc, argv)) return 0;
+  const PredictionParameters p = parameters(cl);
+  const bool fromJson = cl.given("measurements"), fromCsv = cl.given("csv");
+  if (fromJson == fromCsv) throw UsageError("give either --measurements or --csv");
+  if (fromCsv && cl.given("row") == cl.given("all"))
+    throw UsageError("with --csv give either --row N or --all");
+  if (fromJson && (cl.given("row") || cl.given("all")))
+    throw UsageError("--row and --all go with --csv");
+  if (cl.given("all") && !cl.given("out-dir")) throw UsageError("--all needs --out-dir DIR");
+  if (!cl.given("all") && !cl.given("out")) throw UsageError("--out BODY.obj|.ply is required");
+  if (cl.given("out") && !meshFormatOf(cl.text("out")))
+    throw UsageError("--out must end in .obj or .ply, not '" + cl.text("out") + "'");
+
+  const auto model = std::make_shared<const Model>(readModel(cl.required("model")));
+  if (cl.given("all")) return predictAll(cl, model, p);
+
+  Targets targets;
+  std::string source;
+  if (fromJson) {
+    source = cl.text("measurements");
+    targets = readMeasurementTargetsFile(source, model->measurementSet,
+                                         &model->measurementStatistics);
+  } else {
+    const CsvTable table = CsvTable::read(cl.text("csv"));
+    const int row = cl.integer("row");
+    if (row < 1) throw UsageError("--row counts from 1 (the first row after the header)");
+    targets = targetsFromCsvRow(table, std::size_t(row - 1), model->measurementSet,
+                                &model->measurementStatistics);
+    source = table.source() + " row " + std::to_string(row);
+  }
+  if (std::none_of(targets.begin(), targets.end(), [](const auto& t) { return t.has_value(); }))
+    std::fprintf(stderr, "mensura-cli predict: no measurement given; predicting the mean body\n");
+
+  const PredictionResult r =
+      Predictor(model, false).predict(targets, p); // stage 2 factorises on first use
+  writeMesh(cl.text("out"), {r.vertices, model->faces});
+  if (cl.given("report")) writeJsonFile(cl.text("report"), reportOf(*model, p, r, source));
+  if (!cl.given("quiet")) printSummary(*model, r);
+  return 0;
+}
+
+} // namespace mensura::cli

@@ -1,0 +1,62 @@
+// mensura-cli train: measure a registered training set, build its PCA shape space and feature
+// analysis (paper §3.2) and save the model file that `predict` and the designer load.
+#include "CommandLine.h"
+#include "Subcommands.h"
+
+#include "core/io/ModelFile.h"
+#include "core/io/TrainingSetFile.h"
+#include "core/model/Training.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+namespace mensura::cli {
+
+int runTrain(int argc, char** argv) {
+  CommandLine cl("mensura-cli train",
+                 "build a model (PCA shape space + feature analysis) from a registered training set");
+  cl.option("set", "DIR", "training-set folder (or its manifest.json)")
+      .option("out", "MODEL", "model file to write (.mensura-model)")
+      .option("variance", "SHARE",
+              "share of the shape variance the PCA keeps, in (0, 1]; 1 keeps every component "
+              "that carries variance",
+              "1")
+      .option("threads", "N", "threads for loading and measuring; 0 = one per core", "0")
+      .flag("quiet", "print nothing but errors");
+  if (!cl.parse(argc, argv)) return 0;
+  const std::string setDir = cl.required("set");
+  const std::string out = cl.required("out");
+  TrainingOptions options;
+  options.varianceShare = cl.number("variance");
+  if (!(options.varianceShare > 0.0 && options.varianceShare <= 1.0))
+    throw UsageError("--variance must be in (0, 1], not " + cl.text("variance"));
+  options.threads = cl.integer("threads");
+  if (options.threads < 0) throw UsageError("--threads must not be negative");
+  const bool quiet = cl.given("quiet");
+
+  const auto start = std::chrono::steady_clock::now();
+  TrainingSetLoadOptions load;
+  load.threads = options.threads;
+  const TrainingSet set = loadTrainingSet(setDir, load);
+  if (!quiet)
+    std::printf("loaded %s: %zu subjects, %d vertices, %zu measurements\n", set.name.c_str(),
+                set.subjects.size(), set.templateMesh.vertexCount(),
+                set.measurementSet.measurements.size());
+  const Model model = trainModel(set, options, [&](const std::string& step, int done, int total) {
+    if (!quiet && done == total) std::printf("  %s done\n", step.c_str());
+  });
+  writeModel(out, model);
+  if (!quiet) {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("wrote %s: %d PCA components (sd %.3g .. %.3g), feature-analysis ridge %.3g, "
+                "%.1f s\n",
+                out.c_str(), model.componentCount(), model.shapeSpace.sd(0),
+                model.shapeSpace.sd(model.componentCount() - 1), model.featureAnalysis.ridge,
+                seconds);
+  }
+  return 0;
+}
+
+} // namespace mensura::cli
