@@ -4,3 +4,8 @@ target_sources(mensura_core PRIVATE
   makehuman/BaseMesh.cpp makehuman/MorphModel.cpp makehuman/Hm08Landmarks.cpp
   makehuman/Hm08Parts.cpp makehuman/Hm08MeasurementSet.cpp makehuman/AdultSampler.cpp
   makehuman/MakeHumanImporter.cpp makehuman/AnsurComparison.cpp)
+target_sources(mensura_core PRIVATE
+  synthetic/Profile.cpp synthetic/SdfPrimitives.cpp synthetic/BodyShape.cpp
+  synthetic/ZeroLevelSetMesher.cpp synthetic/SurfaceRemesher.cpp synthetic/SegmentMap.cpp
+  synthetic/BodyTemplate.cpp synthetic/TemplateLandmarks.cpp synthetic/BodyDeformer.cpp
+  synthetic/BodyFitter.cpp)
