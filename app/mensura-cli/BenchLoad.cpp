@@ -47,7 +47,7 @@ TrainingSet syntheticSet(int subjects, int vertices) {
   set.measurementSet = syntheticMeasurementSet(set.templateMesh);
   set.subjects.reserve(static_cast<std::size_t>(subjects));
   for (int i = 0; i < subjects; ++i)
-    set.subjects.push_back({"s" + std::to_string(i),
+    set.subjects.push_back({std::string("s").append(std::to_string(i)),
                             perturbed(set.templateMesh.vertices, i),
                             {{"index", std::to_string(i)}}});
   return set;

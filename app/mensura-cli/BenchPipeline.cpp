@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -99,8 +100,15 @@ Case syntheticCase(int triangles, int subjects, int heldOut) {
   return c;
 }
 
+// CPU time of the calling thread: robust when other processes share the cores.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
 struct Medians {
-  double fa = 0, stage1 = 0, stage2 = 0, total = 0;
+  double fa = 0, stage1 = 0, stage2 = 0, total = 0, cpu = 0;
   int it1 = 0, it2 = 0;
 };
 
@@ -112,14 +120,16 @@ double median(std::vector<double> v) {
 
 Medians timePredictions(const Predictor& predictor, const Case& c, int given, int repeats,
                         const PredictionParameters& p) {
-  std::vector<double> fa, s1, s2, total, it1, it2;
+  std::vector<double> fa, s1, s2, total, cpu, it1, it2;
   for (int r = -1; r < repeats; ++r) { // r = -1: warm-up
     const Eigen::VectorXd& full = c.targets[std::size_t(std::max(r, 0)) % c.targets.size()];
     Targets t(std::size_t(full.size()));
     for (int i = 0; i < std::min<int>(given, int(full.size())); ++i)
       t[std::size_t(i)] = full(i);
     const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = threadCpuMs();
     const PredictionResult res = predictor.predict(t, p);
+    const double cpuMs = threadCpuMs() - cpuStart;
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (r < 0) continue;
@@ -127,10 +137,12 @@ Medians timePredictions(const Predictor& predictor, const Case& c, int given, in
     s1.push_back(res.stage1.milliseconds);
     s2.push_back(res.stage2.milliseconds);
     total.push_back(ms);
+    cpu.push_back(cpuMs);
     it1.push_back(res.stage1.iterations);
     it2.push_back(res.stage2.iterations);
   }
-  return {median(fa), median(s1), median(s2), median(total), int(median(it1)), int(median(it2))};
+  return {median(fa),    median(s1),       median(s2),      median(total),
+          median(cpu),   int(median(it1)), int(median(it2))};
 }
 
 } // namespace
@@ -172,23 +184,25 @@ int runBenchPipeline(int argc, char** argv) {
     }
   }
 
-  std::printf("stage-2 solver %s, method %s, %d timed predictions per row (medians, ms)\n\n",
+  std::printf("stage-2 solver %s, method %s, %d timed predictions per row (medians, ms; cpu =\n"
+              "the predicting thread's CPU time, the figure that holds on a busy machine)\n\n",
               p.stage2Solver == Stage2Solver::GaussNewton ? "gauss-newton" : "lbfgs",
               method.c_str(), repeats);
-  std::printf("%9s %8s %4s %5s | %8s %9s %5s %9s %5s %9s | %10s %7s\n", "triangles", "vertices",
-              "k", "given", "fa", "stage 1", "it", "stage 2", "it", "total", "us/vertex",
-              "train s");
+  std::printf("%9s %8s %4s %5s | %8s %9s %5s %9s %5s %9s %9s | %10s %7s\n", "triangles",
+              "vertices", "k", "given", "fa", "stage 1", "it", "stage 2", "it", "total", "cpu",
+              "cpu us/v", "train s");
   for (const Case& c : cases) {
     const Predictor predictor(c.model, p.method == Method::Full);
     for (const int given : givens) {
       const Medians m = timePredictions(predictor, c, given, repeats, p);
-      std::printf("%9d %8d %4d %5d | %8.2f %9.1f %5d %9.1f %5d %9.1f | %10.2f %7.1f\n",
+      std::printf("%9d %8d %4d %5d | %8.2f %9.1f %5d %9.1f %5d %9.1f %9.1f | %10.2f %7.1f\n",
                   int(c.model->faces.rows()), c.model->vertexCount(), c.model->componentCount(),
                   std::min(given, c.model->measurementCount()), m.fa, m.stage1, m.it1, m.stage2,
-                  m.it2, m.total, 1000.0 * m.total / c.model->vertexCount(), c.trainSeconds);
+                  m.it2, m.total, m.cpu, 1000.0 * m.cpu / c.model->vertexCount(),
+                  c.trainSeconds);
     }
   }
-  std::printf("\nLinear growth shows as a constant us/vertex down a column of equal 'given'.\n");
+  std::printf("\nLinear growth shows as a constant cpu us/vertex for equal 'given'.\n");
   return 0;
 }
 

@@ -76,6 +76,7 @@ void writePayload(Writer& w, const Model& model, const std::string& setJson) {
   w.matrix(model.shapeSpace.sd);
   w.matrix(model.featureAnalysis.coefficients);
   w.scalar(model.featureAnalysis.ridge);
+  w.matrix(model.featureAnalysis.componentRidges);
   w.matrix(model.measurementStatistics.mean);
   w.matrix(model.measurementStatistics.covariance);
   w.matrix(model.measurementStatistics.min);
@@ -193,6 +194,7 @@ public:
     model.shapeSpace.sd = matrix<Eigen::VectorXd>();
     model.featureAnalysis.coefficients = matrix<Eigen::MatrixXd>();
     model.featureAnalysis.ridge = scalar<double>();
+    model.featureAnalysis.componentRidges = matrix<Eigen::VectorXd>();
     model.measurementStatistics.mean = matrix<Eigen::VectorXd>();
     model.measurementStatistics.covariance = matrix<Eigen::MatrixXd>();
     model.measurementStatistics.min = matrix<Eigen::VectorXd>();
@@ -313,7 +315,11 @@ void checkModel(const Model& model) {
   if (fa.coefficients.rows() != k || fa.coefficients.cols() != m + 1)
     fail(describeSize("the feature analysis", fa.coefficients.rows(), fa.coefficients.cols()) +
          ", expected " + std::to_string(k) + " x " + std::to_string(m + 1));
-  if (!fa.coefficients.allFinite() || !std::isfinite(fa.ridge) || fa.ridge < 0.0)
+  if (fa.componentRidges.size() != k)
+    fail("the feature analysis has " + std::to_string(fa.componentRidges.size()) +
+         " component ridges for " + std::to_string(k) + " components");
+  if (!fa.coefficients.allFinite() || !std::isfinite(fa.ridge) || fa.ridge < 0.0 ||
+      !fa.componentRidges.allFinite() || (fa.componentRidges.array() < 0.0).any())
     fail("the feature analysis holds non-finite numbers or a negative ridge");
 
   const MeasurementStatistics& st = model.measurementStatistics;

@@ -2,9 +2,11 @@
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace mensura {
 
@@ -33,20 +35,19 @@ FeatureAnalysis fitFeatureAnalysis(const Eigen::MatrixXd& measurements,
   const Eigen::BDCSVD<Eigen::MatrixXd> svd(x, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd s = svd.singularValues();
   const Eigen::MatrixXd q = svd.matrixU().transpose() * z;
-  const Eigen::VectorXd qRows = q.rowwise().squaredNorm();
-  const double zNorm = z.squaredNorm();
   const double sMax = s.size() > 0 ? s(0) : 0.0;
   Eigen::Index rank = 0;
   for (Eigen::Index i = 0; i < s.size(); ++i)
     if (s(i) > 1e-10 * sMax) ++rank;
 
-  const auto gcv = [&](double alpha) {
-    double residual = zNorm - qRows.head(rank).sum();
+  // GCV of component c's ridge regression: n |z_c - H z_c|^2 / (n - 1 - tr H)^2.
+  const auto gcv = [&](Eigen::Index c, double alpha) {
+    double residual = z.col(c).squaredNorm() - q.col(c).head(rank).squaredNorm();
     double dof = 0.0;
     for (Eigen::Index i = 0; i < rank; ++i) {
       const double s2 = s(i) * s(i);
       const double shrink = alpha / (s2 + alpha);
-      residual += shrink * shrink * qRows(i);
+      residual += shrink * shrink * q(i, c) * q(i, c);
       dof += s2 / (s2 + alpha);
     }
     const double denominator = static_cast<double>(n - 1) - dof;
@@ -54,26 +55,30 @@ FeatureAnalysis fitFeatureAnalysis(const Eigen::MatrixXd& measurements,
     return static_cast<double>(n) * std::max(residual, 0.0) / (denominator * denominator);
   };
 
-  double bestAlpha = 0.0;
-  double bestScore = gcv(0.0);
-  for (int step = -120; step <= 20 && sMax > 0.0; ++step) {
-    const double alpha = sMax * sMax * std::pow(10.0, step / 10.0);
-    const double score = gcv(alpha);
-    if (score < bestScore) {
-      bestScore = score;
-      bestAlpha = alpha;
-    }
-  }
-
-  // Coefficients for standardised inputs (M x k), then for raw millimetres.
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m, z.cols());
-  for (Eigen::Index i = 0; i < rank; ++i) {
-    const double f = s(i) / (s(i) * s(i) + bestAlpha);
-    b.noalias() += svd.matrixV().col(i) * (f * q.row(i));
-  }
   FeatureAnalysis fa;
-  fa.ridge = bestAlpha;
-  fa.coefficients.resize(z.cols(), m + 1);
+  const Eigen::Index k = z.cols();
+  fa.componentRidges.resize(k);
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m, k); // coefficients for standardised inputs
+  for (Eigen::Index c = 0; c < k; ++c) {
+    double bestAlpha = 0.0;
+    double bestScore = gcv(c, 0.0);
+    for (int step = -120; step <= 20 && sMax > 0.0; ++step) {
+      const double alpha = sMax * sMax * std::pow(10.0, step / 10.0);
+      if (const double score = gcv(c, alpha); score < bestScore) {
+        bestScore = score;
+        bestAlpha = alpha;
+      }
+    }
+    fa.componentRidges(c) = bestAlpha;
+    for (Eigen::Index i = 0; i < rank; ++i)
+      b.col(c) += svd.matrixV().col(i) * (s(i) / (s(i) * s(i) + bestAlpha) * q(i, c));
+  }
+  std::vector<double> sorted(fa.componentRidges.data(), fa.componentRidges.data() + k);
+  std::nth_element(sorted.begin(), sorted.begin() + k / 2, sorted.end());
+  fa.ridge = k > 0 ? sorted[std::size_t(k / 2)] : 0.0;
+
+  // Back to raw millimetres: z = B^T ((P - mean) / sd) + zMean.
+  fa.coefficients.resize(k, m + 1);
   const Eigen::MatrixXd linear = (b.array().colwise() / pSd.transpose().array()).transpose();
   fa.coefficients.leftCols(m) = linear;
   fa.coefficients.col(m) = zMean.transpose() - linear * pMean.transpose();

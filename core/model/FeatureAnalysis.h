@@ -5,12 +5,16 @@
 //
 // Fitted by ridge (Tikhonov) regression on standardised measurements, so the fit is defined
 // when measurements are collinear (left and right lengths of a symmetric population), when
-// there are fewer subjects than measurements, or when a measurement is constant. The ridge
-// weight alpha is chosen by generalised cross-validation (Golub, Heath & Wahba 1979): the
-// alpha minimising GCV(alpha) = n |Z - H Z|^2 / (n - 1 - tr H)^2 (H the hat matrix of the
-// standardised, centred measurements; the intercept costs one degree of freedom) over
-// alpha = 0 and a log grid from 1e-12 to 1e2 times the largest squared singular value. On a
-// well-posed problem GCV picks (nearly) zero, i.e. ordinary least squares as in the paper.
+// there are fewer subjects than measurements, or when a measurement is constant. Each PCA
+// component c gets its own ridge weight alpha_c, chosen by generalised cross-validation
+// (Golub, Heath & Wahba 1979): the alpha minimising
+//   GCV_c(alpha) = n |z_c - H z_c|^2 / (n - 1 - tr H)^2
+// (H the hat matrix of the standardised, centred measurements; the intercept costs one degree
+// of freedom) over alpha = 0 and a log grid from 1e-12 to 1e2 times the largest squared
+// singular value. A component the measurements predict well gets (nearly) zero, i.e. ordinary
+// least squares as in the paper; one they do not predict (fine detail, noise) is shrunk
+// towards the mean instead of fitting noise. One shared alpha would let the many unpredictable
+// components drag the well-predicted ones towards the mean as well.
 
 #include "core/model/Model.h"
 

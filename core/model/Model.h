@@ -22,6 +22,9 @@ struct ShapeSpace {
 struct FeatureAnalysis {
   Eigen::MatrixXd coefficients; // k x (M + 1); the last column is the intercept
   double ridge = 0.0;           // Tikhonov weight used when the system was ill-conditioned
+                                // (the median of componentRidges)
+  Eigen::VectorXd componentRidges; // k: the Tikhonov weight of each component (GCV, see
+                                   // core/model/FeatureAnalysis.h)
 };
 
 // Of the training subjects' measurements: slider ranges, inference of unset measurements and

@@ -44,6 +44,27 @@ private slots:
     QVERIFY((fa.coefficients.leftCols(m) - c).cwiseAbs().maxCoeff() < 2e-3);
   }
 
+  void eachComponentGetsItsOwnRidge() {
+    // Component 0 is a function of the measurements, component 1 pure noise. With 15
+    // measurements and 40 subjects least squares would "explain" ~15/40 of the noise; GCV must
+    // keep component 0's fit and shrink component 1 to (nearly) its mean.
+    std::mt19937 rng(16);
+    const Eigen::Index n = 40, m = 15;
+    const Eigen::MatrixXd p = randomMatrix(n, m, rng, 600.0, 50.0);
+    Eigen::MatrixXd z(n, 2);
+    z.col(0) = (p.col(0) - p.col(3)) * 0.02 + 0.01 * randomMatrix(n, 1, rng);
+    z.col(1) = randomMatrix(n, 1, rng);
+    const FeatureAnalysis fa = fitFeatureAnalysis(p, z);
+    QCOMPARE(fa.componentRidges.size(), Eigen::Index(2));
+    QVERIFY(fa.componentRidges(0) < 1e-3 * fa.componentRidges(1));
+    QVERIFY(std::abs(fa.coefficients(0, 0) - 0.02) < 1e-3);
+    Eigen::VectorXd fitted(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      fitted(i) = normalisedWeights(fa, p.row(i).transpose())(1);
+    const double spread = (fitted.array() - fitted.mean()).square().mean();
+    QVERIFY2(spread < 0.05, qPrintable(QString::number(spread)));
+  }
+
   void collinearMeasurementsAreRegularised() {
     std::mt19937 rng(13);
     const Eigen::Index n = 50, k = 3;
