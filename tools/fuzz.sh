@@ -24,8 +24,9 @@ cmake --build "$build" --target fuzzers -j "$jobs"
 
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  for exe in "$build"/tests/fuzz/fuzz-*; do
-    [ -x "$exe" ] && targets+=("${exe##*/fuzz-}")
+  for list in "$build"/tests/fuzz/seeds/*.txt; do # one per target, written by CMake
+    name=${list##*/}
+    targets+=("${name%.txt}")
   done
 fi
 

@@ -69,6 +69,12 @@ MeshContents readMeshBuffer(std::string_view bytes, const std::string& source, M
     throw InputError(source, "too large: " + std::to_string(bytes.size()) + " bytes, limit " +
                                  std::to_string(options.limits.maxFileBytes));
   if (bytes.empty()) throw InputError(source, "empty file");
+  // Editors on Windows may start a text file with a UTF-8 byte order mark. A binary STL's free
+  // header may start with anything, so there only before "solid".
+  constexpr std::string_view bom = "\xEF\xBB\xBF";
+  if (bytes.starts_with(bom) &&
+      (format != MeshFormat::Stl || bytes.substr(bom.size()).starts_with("solid")))
+    bytes.remove_prefix(bom.size());
   switch (format) {
   case MeshFormat::Obj:
     return readObj(bytes, source, options);

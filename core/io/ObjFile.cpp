@@ -62,7 +62,7 @@ public:
       std::string_view rest = line;
       const std::string_view keyword = text::nextToken(rest);
       if (keyword.empty() || keyword.front() == '#') continue;
-      if (!rest.empty() && text::trim(rest).ends_with('\\'))
+      if (!line.empty() && text::trim(line).ends_with('\\'))
         builder_.fail("line continuation ('\\') is not supported", line_);
       if (keyword == "v")
         vertex(rest);
@@ -70,6 +70,8 @@ public:
         face(rest);
       else if (keyword == "g")
         group(text::trim(rest));
+      else if (keyword == "vt" || keyword == "vn") // the most common ignored lines, first
+        continue;
       else if (keyword == "l" || keyword == "p")
         ++ignoredElements_;
       else if (text::findBinaryByte(line, line.size()) != std::string_view::npos)

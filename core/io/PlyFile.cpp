@@ -76,10 +76,18 @@ struct Element {
                         [](const Property& p) { return p.isList; });
   }
   // The fewest bytes one instance can take: binary, or ASCII (one digit and a separator each).
-  std::size_t minimumBytes(Encoding encoding) const {
+  // triangleList: in, a list that must hold at least three items (a face's vertex indices),
+  // or -1; so that a short file cannot announce millions of faces and have them reserved.
+  std::size_t minimumBytes(Encoding encoding, int triangleList = -1) const {
     std::size_t bytes = 0;
-    for (const Property& p : properties)
-      bytes += encoding == Encoding::Ascii ? 2 : p.isList ? sizeOf(p.countType) : sizeOf(p.type);
+    for (std::size_t i = 0; i < properties.size(); ++i) {
+      const Property& p = properties[i];
+      const std::size_t items = static_cast<int>(i) == triangleList ? 3 : 0;
+      if (encoding == Encoding::Ascii)
+        bytes += 2 * (1 + items);
+      else
+        bytes += p.isList ? sizeOf(p.countType) + items * sizeOf(p.type) : sizeOf(p.type);
+    }
     return encoding == Encoding::Ascii && bytes > 0 ? bytes - 1 : bytes;
   }
 };
@@ -644,7 +652,8 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
                       layout.face->line);
   std::uint64_t minimumBytes = 0;
   for (const Element& element : header.elements) {
-    const std::size_t record = element.minimumBytes(header.encoding);
+    const std::size_t record =
+        element.minimumBytes(header.encoding, &element == layout.face ? layout.indices : -1);
     if (record > 0 && element.count > (data.size() + 1) / record)
       headerErrors.fail("truncated: element '" + element.name + "' announces " +
                             std::to_string(element.count) + " instances, but the file has only " +

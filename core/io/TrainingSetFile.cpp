@@ -152,12 +152,6 @@ std::string axisName(const Eigen::Vector3d& v, const char* what) {
                               " axis must be one of x, y, z, -x, -y, -z");
 }
 
-struct SubjectEntry {
-  std::string id;
-  fs::path mesh;
-  std::map<std::string, std::string> metadata;
-};
-
 std::string metadataText(const JsonNode& value) {
   switch (value.type()) {
   case JsonValue::Type::String:
@@ -171,18 +165,18 @@ std::string metadataText(const JsonNode& value) {
   }
 }
 
-std::vector<SubjectEntry> parseSubjects(const fs::path& dir, const JsonNode& subjects,
-                                        const Limits& limits) {
+std::vector<TrainingSetManifest::Subject>
+parseSubjects(const fs::path& dir, const JsonNode& subjects, const Limits& limits) {
   if (subjects.size() > limits.maxSubjects)
     subjects.fail("lists " + std::to_string(subjects.size()) +
                   " subjects, more than the limit of " + std::to_string(limits.maxSubjects));
-  std::vector<SubjectEntry> entries;
+  std::vector<TrainingSetManifest::Subject> entries;
   entries.reserve(subjects.size());
   std::map<std::string, std::size_t> ids;
   std::map<fs::path, std::size_t> meshes;
   for (const JsonNode& node : subjects.elements()) {
     node.allowOnly({"id", "mesh", "metadata"});
-    SubjectEntry entry;
+    TrainingSetManifest::Subject entry;
     const JsonNode mesh = node.get("mesh");
     entry.mesh = pathInside(dir, mesh);
     entry.id = node.has("id") ? node.get("id").asNonEmptyString()
@@ -206,6 +200,39 @@ std::vector<SubjectEntry> parseSubjects(const fs::path& dir, const JsonNode& sub
 }
 
 } // namespace
+
+TrainingSetManifest parseTrainingSetManifest(const JsonDocument& manifest, const fs::path& dir,
+                                             const Limits& limits) {
+  const JsonNode root = manifest.root();
+  root.allowOnly({"format", "version", "name", "description", "units", "up", "front", "template",
+                  "measurements", "subjects"});
+
+  const JsonNode format = root.get("format");
+  if (format.asString() != trainingSetFormatId)
+    format.fail(std::string("must be \"") + trainingSetFormatId + "\", not \"" + format.asString() +
+                "\"");
+  const JsonNode version = root.get("version");
+  if (version.asInt() != trainingSetFormatVersion)
+    version.fail("is " + std::to_string(version.asInt()) + "; this Mensura reads version " +
+                 std::to_string(trainingSetFormatVersion));
+  const JsonNode units = root.get("units");
+  if (units.asString() != "mm")
+    units.fail("must be \"mm\", not \"" + units.asString() +
+               "\": convert the meshes to millimetres (the unit of ANSUR and ISO 7250)");
+
+  TrainingSetManifest result;
+  result.name = root.get("name").asNonEmptyString();
+  if (const auto description = root.find("description"))
+    result.description = description->asString();
+  result.up = axisFromJson(root.get("up"));
+  const JsonNode front = root.get("front");
+  result.front = axisFromJson(front);
+  if (std::abs(result.up.dot(result.front)) > 0.5) front.fail("must be perpendicular to \"up\"");
+  result.templateFile = pathInside(dir, root.get("template"));
+  result.measurementsFile = pathInside(dir, root.get("measurements"));
+  result.subjects = parseSubjects(dir, root.get("subjects"), limits);
+  return result;
+}
 
 void requireTemplateTopology(const std::string& source, const TriangleMesh& subject,
                              const TriangleMesh& templateMesh, const std::string& templateName) {
@@ -245,45 +272,22 @@ TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoad
     throw InputError(manifestFile.string(), "file not found; a training-set folder holds a "
                                             "manifest.json (see docs/training-set-format.md)");
   const Limits& limits = options.limits;
-  const JsonDocument manifest = readJsonFile(manifestFile, limits);
-  const JsonNode root = manifest.root();
-  root.allowOnly({"format", "version", "name", "description", "units", "up", "front", "template",
-                  "measurements", "subjects"});
-
-  const JsonNode format = root.get("format");
-  if (format.asString() != trainingSetFormatId)
-    format.fail(std::string("must be \"") + trainingSetFormatId + "\", not \"" + format.asString() +
-                "\"");
-  const JsonNode version = root.get("version");
-  if (version.asInt() != trainingSetFormatVersion)
-    version.fail("is " + std::to_string(version.asInt()) + "; this Mensura reads version " +
-                 std::to_string(trainingSetFormatVersion));
-  const JsonNode units = root.get("units");
-  if (units.asString() != "mm")
-    units.fail("must be \"mm\", not \"" + units.asString() +
-               "\": convert the meshes to millimetres (the unit of ANSUR and ISO 7250)");
-  if (const auto description = root.find("description")) description->asString();
+  const TrainingSetManifest manifest =
+      parseTrainingSetManifest(readJsonFile(manifestFile, limits), dir, limits);
+  const fs::path& templateFile = manifest.templateFile;
+  const fs::path& measurementsFile = manifest.measurementsFile;
+  const auto& entries = manifest.subjects;
 
   TrainingSet set;
-  set.name = root.get("name").asNonEmptyString();
-  const JsonNode upNode = root.get("up");
-  const JsonNode frontNode = root.get("front");
-  const Eigen::Vector3d up = axisFromJson(upNode);
-  const Eigen::Vector3d front = axisFromJson(frontNode);
-  if (std::abs(up.dot(front)) > 0.5) frontNode.fail("must be perpendicular to \"up\"");
-
-  const fs::path templateFile = pathInside(dir, root.get("template"));
-  const fs::path measurementsFile = pathInside(dir, root.get("measurements"));
-  const std::vector<SubjectEntry> entries = parseSubjects(dir, root.get("subjects"), limits);
-
+  set.name = manifest.name;
   MeshReadOptions meshOptions;
   meshOptions.limits = limits;
   set.templateMesh = readMesh(templateFile, meshOptions);
   set.measurementSet = readMeasurementSetFile(
       measurementsFile, TopologySize{set.templateMesh.vertexCount(), set.templateMesh.faceCount()},
       limits);
-  set.measurementSet.up = up;
-  set.measurementSet.front = front;
+  set.measurementSet.up = manifest.up;
+  set.measurementSet.front = manifest.front;
   try { // what only the topology can tell, e.g. a geodesic between unconnected vertices
     const Measurer check(set.templateMesh.faces, set.measurementSet);
   } catch (const std::invalid_argument& e) {
@@ -291,12 +295,16 @@ TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoad
   }
   if (!options.loadSubjects) return set;
 
+  // The template's faces are validated; a subject repeating them needs no second analysis.
+  MeshReadOptions subjectOptions = meshOptions;
+  subjectOptions.validatedFaces = &set.templateMesh.faces;
+
   set.subjects.resize(entries.size());
   parallelFor(
       static_cast<int>(entries.size()), options.threads,
       [&](int i) {
-        const SubjectEntry& entry = entries[static_cast<std::size_t>(i)];
-        TriangleMesh mesh = readMesh(entry.mesh, meshOptions);
+        const TrainingSetManifest::Subject& entry = entries[static_cast<std::size_t>(i)];
+        TriangleMesh mesh = readMesh(entry.mesh, subjectOptions);
         requireTemplateTopology(entry.mesh.string(), mesh, set.templateMesh,
                                 templateFile.filename().string());
         TrainingSubject& subject = set.subjects[static_cast<std::size_t>(i)];

@@ -17,17 +17,44 @@
 
 #include "core/common/Cancellation.h"
 #include "core/common/Limits.h"
+#include "core/io/Json.h"
 #include "core/io/MeshFile.h"
 #include "core/population/TrainingSet.h"
 
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace mensura {
 
 inline constexpr const char* trainingSetFormatId = "mensura-training-set";
 inline constexpr int trainingSetFormatVersion = 1;
 inline constexpr const char* trainingSetManifestName = "manifest.json";
+
+// What manifest.json says, checked: paths resolved inside the folder, axes as unit vectors.
+struct TrainingSetManifest {
+  struct Subject {
+    std::string id;
+    std::filesystem::path mesh;
+    std::map<std::string, std::string> metadata;
+  };
+  std::string name;
+  std::string description;
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d front = Eigen::Vector3d::UnitZ();
+  std::filesystem::path templateFile;
+  std::filesystem::path measurementsFile;
+  std::vector<Subject> subjects;
+};
+
+// The manifest alone, without touching any other file (for a quick look, and for fuzzing).
+// manifest: in, the parsed manifest.json; dir: in, the set's folder, to resolve paths against.
+// Throws InputError for everything the manifest itself can get wrong (see the file comment).
+TrainingSetManifest parseTrainingSetManifest(const JsonDocument& manifest,
+                                             const std::filesystem::path& dir,
+                                             const Limits& limits = defaultLimits);
 
 // Called with the number of subjects done so far and the total, always on the calling thread,
 // with `done` increasing and a last call (total, total) on success.

@@ -20,20 +20,38 @@ if(MENSURA_FUZZ)
   target_compile_options(mensura_core PRIVATE -fsanitize=fuzzer-no-link ${fuzz_checks})
   target_link_options(mensura_core INTERFACE -fsanitize=address,undefined)
 
-  add_library(mensura_fuzz_support STATIC FuzzSupport.cpp)
-  target_link_libraries(mensura_fuzz_support PUBLIC mensura_core PRIVATE mensura_warnings)
+  add_library(mensura_fuzz_support STATIC FuzzSupport.cpp SeedModel.cpp)
+  target_link_libraries(mensura_fuzz_support PUBLIC mensura_core ZLIB::ZLIB
+                                             PRIVATE mensura_warnings)
+  target_compile_definitions(mensura_fuzz_support PRIVATE MENSURA_TEST_DATA_DIR="${fuzz_data}")
   target_include_directories(mensura_fuzz_support PUBLIC "${PROJECT_SOURCE_DIR}")
   target_compile_options(mensura_fuzz_support PRIVATE -fsanitize=fuzzer-no-link ${fuzz_checks})
   add_custom_target(fuzzers)
+
+  # Seeds that are build products (a trained model), written to generated/<target>/.
+  add_executable(fuzz-make-seeds MakeSeeds.cpp)
+  target_link_libraries(fuzz-make-seeds PRIVATE mensura_fuzz_support mensura_warnings)
+  target_compile_options(fuzz-make-seeds PRIVATE ${fuzz_checks})
+  set(model_seed "${CMAKE_CURRENT_BINARY_DIR}/generated/model/cylinders.mensura-model")
+  add_custom_command(OUTPUT "${model_seed}"
+    COMMAND fuzz-make-seeds "${CMAKE_CURRENT_BINARY_DIR}/generated/model"
+    DEPENDS fuzz-make-seeds "${fuzz_data}/sets/cylinders/manifest.json"
+    COMMENT "Training the seed model of fuzz-model")
+  add_custom_target(fuzz-seeds DEPENDS "${model_seed}")
+  add_dependencies(fuzzers fuzz-seeds)
 endif()
 
-# mensura_add_fuzz_target(<name> SOURCE <file> SEEDS <folders under tests/data...>)
-# corpus/<name>/ (regression inputs) is always a seed folder too; dict/<name>.dict, if present,
-# is the libFuzzer dictionary.
+# mensura_add_fuzz_target(<name> SOURCE <file> SEEDS <folders under tests/data...> [GENERATED])
+# corpus/<name>/ (regression inputs) is always a seed folder too; GENERATED adds generated/<name>/
+# (fuzz build only; FuzzReplayTest makes those seeds itself); dict/<name>.dict, if present, is
+# the libFuzzer dictionary.
 function(mensura_add_fuzz_target name)
-  cmake_parse_arguments(ARG "" "SOURCE" "SEEDS" ${ARGN})
+  cmake_parse_arguments(ARG "GENERATED" "SOURCE" "SEEDS" ${ARGN})
   list(TRANSFORM ARG_SEEDS PREPEND "${fuzz_data}/")
   list(APPEND ARG_SEEDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
+  if(ARG_GENERATED AND MENSURA_FUZZ)
+    list(APPEND ARG_SEEDS "${CMAKE_CURRENT_BINARY_DIR}/generated/${name}")
+  endif()
   list(JOIN ARG_SEEDS "\n" lines)
   file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/seeds/${name}.txt" "${lines}\n")
   set(fuzz_sources ${fuzz_sources} ${ARG_SOURCE} PARENT_SCOPE)
@@ -55,11 +73,22 @@ mensura_add_fuzz_target(off-stl SOURCE FuzzOffStl.cpp SEEDS mesh)
 mensura_add_fuzz_target(manifest SOURCE FuzzTrainingSetManifest.cpp SEEDS sets)
 mensura_add_fuzz_target(json SOURCE FuzzJson.cpp SEEDS sets)
 mensura_add_fuzz_target(csv SOURCE FuzzCsv.cpp SEEDS)
+mensura_add_fuzz_target(model SOURCE FuzzModelFile.cpp SEEDS GENERATED)
 
 if(COMMAND mensura_add_test)
   mensura_add_test(FuzzReplayTest
-    SOURCES FuzzReplayTest.cpp FuzzSupport.cpp ${fuzz_sources})
+    SOURCES FuzzReplayTest.cpp FuzzSupport.cpp SeedModel.cpp ${fuzz_sources}
+    LIBRARIES ZLIB::ZLIB)
   target_compile_definitions(FuzzReplayTest PRIVATE
     MENSURA_FUZZ_SEED_LISTS="${CMAKE_CURRENT_BINARY_DIR}/seeds"
     MENSURA_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+endif()
+
+# In the asan build: leak checking is really on (the preset's ASAN_OPTIONS/LSAN_OPTIONS, with
+# tests/lsan.supp) when a program that leaks on purpose is reported.
+if(COMMAND mensura_add_test AND MENSURA_SANITIZE)
+  add_executable(leak-canary LeakCanary.cpp)
+  add_test(NAME LeakCheckIsOn COMMAND leak-canary)
+  set_tests_properties(LeakCheckIsOn PROPERTIES
+    PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks.*4321 byte")
 endif()

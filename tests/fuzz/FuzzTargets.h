@@ -18,5 +18,6 @@ void fuzzOffStl(std::string_view bytes);              // FuzzOffStl.cpp: readOff
 void fuzzTrainingSetManifest(std::string_view bytes); // FuzzTrainingSetManifest.cpp
 void fuzzJson(std::string_view bytes);                // FuzzJson.cpp: JSON, measurement definitions
 void fuzzCsv(std::string_view bytes);                 // FuzzCsv.cpp: CsvTable
+void fuzzModelFile(std::string_view bytes);           // FuzzModelFile.cpp: decodeModel
 
 } // namespace mensura::fuzz

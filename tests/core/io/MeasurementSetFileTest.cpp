@@ -5,6 +5,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <random>
+
 using namespace mensura;
 
 namespace {
@@ -45,12 +47,12 @@ QString parseError(const std::string& text, std::optional<TopologySize> topology
 
 // A one-measurement document with the landmarks and parts of allKinds.
 std::string withMeasurement(const std::string& measurement) {
-  return R"({"format": "mensura-measurements", "version": 1,
+  std::string text = R"({"format": "mensura-measurements", "version": 1,
   "landmarks": {"crown": 99, "heel": 0, "left": 10},
   "parts": {"torso": [[100, 149]]},
   "measurements": [
-)" + measurement +
-         "\n]}";
+)";
+  return text.append(measurement).append("\n]}");
 }
 
 } // namespace
@@ -291,6 +293,42 @@ private slots:
       "measurements": [{"name": "s", "kind": "height", "top": "crown"}]})";
     QCOMPARE(parseError(text, std::nullopt), QString());
     QVERIFY(parseError(text).contains("out of range"));
+  }
+
+  // Random byte edits of a valid file give a set or an InputError, never anything else.
+  void survivesRandomlyCorruptedFiles() {
+    const std::string original = allKinds;
+    std::mt19937 random(5);
+    int refused = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+      std::string text = original;
+      const int edits = 1 + static_cast<int>(random() % 4);
+      for (int e = 0; e < edits; ++e) {
+        const std::size_t at = random() % text.size();
+        switch (random() % 3) {
+        case 0:
+          text[at] = static_cast<char>(random() % 256);
+          break;
+        case 1:
+          text.erase(at, 1 + random() % 8);
+          break;
+        default:
+          text.insert(at, 1, "{}[]\",:0-9e.\x01"[random() % 14]);
+        }
+        if (text.empty()) text.push_back('[');
+      }
+      try {
+        const MeasurementSet set = parseMeasurementSet(parseJson(text, "m.json"), smallTemplate);
+        for (const BodyPart& part : set.parts)
+          for (const int f : part.faces)
+            QVERIFY(f >= 0 && f < smallTemplate.faceCount);
+        for (const auto& [name, v] : set.landmarks)
+          QVERIFY(v >= 0 && v < smallTemplate.vertexCount);
+      } catch (const InputError&) {
+        ++refused;
+      }
+    }
+    QVERIFY(refused > 1000);
   }
 
   void refusesCountsPastTheLimits() {

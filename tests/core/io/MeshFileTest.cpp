@@ -104,6 +104,16 @@ private slots:
         "t.obj", "refers to vertex 6, but there are only 3 vertices", 4);
   }
 
+  void skipsAUtf8ByteOrderMark() {
+    const std::string bom = "\xEF\xBB\xBF";
+    const std::string obj = bom + "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    QCOMPARE(readMeshBuffer(obj, "bom.obj", MeshFormat::Obj).mesh.faceCount(), 1);
+    const std::string ply = bom + readFileBytes(meshData("cube-ascii.ply"), 1 << 20);
+    QCOMPARE(readMeshBuffer(ply, "bom.ply", MeshFormat::Ply).mesh.faceCount(), 12);
+    const std::string stl = bom + readFileBytes(meshData("cube-ascii.stl"), 1 << 20);
+    QCOMPARE(readMeshBuffer(stl, "bom.stl", MeshFormat::Stl).mesh.faceCount(), 12);
+  }
+
   void writesAndReadsBackEachFormat_data() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<bool>("binary");

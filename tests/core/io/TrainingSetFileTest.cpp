@@ -11,6 +11,7 @@
 #include <QtTest>
 
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -91,7 +92,7 @@ TrainingSet manyCylinders(int count) {
   TrainingSet set = CylinderSet::trainingSet();
   set.subjects.clear();
   for (int i = 0; i < count; ++i)
-    set.subjects.push_back({"s" + std::to_string(i),
+    set.subjects.push_back({std::string("s").append(std::to_string(i)),
                             CylinderSet::mesh(80.0 + i, 900.0 + 3 * i).vertices,
                             {{"index", std::to_string(i)}}});
   return set;
@@ -228,6 +229,53 @@ private slots:
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              writeTrainingSet(dir.path().toStdString(), set));
     QVERIFY(!fs::exists(fs::path(dir.path().toStdString()) / "manifest.json"));
+  }
+
+  void parsesTheManifestAlone() {
+    const fs::path manifestFile = committedSet / "manifest.json";
+    const TrainingSetManifest m =
+        parseTrainingSetManifest(readJsonFile(manifestFile), committedSet);
+    QCOMPARE(m.name, std::string("Analytic cylinders"));
+    QVERIFY(m.description.find("12-sided prisms") != std::string::npos);
+    QCOMPARE(m.up, Eigen::Vector3d(0, 1, 0));
+    QCOMPARE(m.front, Eigen::Vector3d(0, 0, 1));
+    QCOMPARE(m.templateFile, committedSet / "template.obj");
+    QCOMPARE(m.measurementsFile, committedSet / "measurements.json");
+    QCOMPARE(m.subjects.size(), std::size_t{3});
+    QCOMPARE(m.subjects[2].id, std::string("c3"));
+    QCOMPARE(m.subjects[2].mesh, committedSet / "subjects/c3.obj");
+    QCOMPARE(m.subjects[2].metadata.at("age"), std::string("22"));
+  }
+
+  // Random byte edits of a valid manifest give a manifest or an InputError, never anything else.
+  void survivesRandomlyCorruptedManifests() {
+    const std::string original = readText(committedSet / "manifest.json");
+    std::mt19937 random(11);
+    int refused = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+      std::string text = original;
+      const int edits = 1 + static_cast<int>(random() % 4);
+      for (int e = 0; e < edits; ++e) {
+        const std::size_t at = random() % text.size();
+        switch (random() % 3) {
+        case 0:
+          text[at] = static_cast<char>(random() % 256);
+          break;
+        case 1:
+          text.erase(at, 1 + random() % 8);
+          break;
+        default:
+          text.insert(at, 1, "{}[]\",:0-e.\x01"[random() % 13]);
+        }
+        if (text.empty()) text.push_back('{');
+      }
+      try {
+        parseTrainingSetManifest(parseJson(text, "manifest.json"), committedSet);
+      } catch (const InputError&) {
+        ++refused;
+      }
+    }
+    QVERIFY(refused > 1000); // most edits break something, and each is reported
   }
 
   void acceptsTheManifestPathToo() {
