@@ -139,7 +139,7 @@ SegmentShape torso(const ShapeFeatures& features) {
   add(seg, ellipsoid({0, 975, 30}, {110, 85, 68}), 40.0);
   // Shoulder girdle: trapezius slope from the neck to the acromion, and the shoulder blades.
   for (double side : {1.0, -1.0}) {
-    add(seg, cone({side * 46, 1462, -34}, 42, {side * 180, 1370, -24}, 24), 30.0);
+    add(seg, cone({side * 46, 1425, -34}, 38, {side * 180, 1370, -24}, 24), 30.0);
     add(seg, ellipsoid({side * 82, 1310, -72}, {62, 80, 45}, rotationZ(side * deg(-15))), 30.0);
   }
   // Morph volumes: breasts, lower belly, fuller buttocks, larger pectorals.

@@ -182,16 +182,20 @@ void defineParts(BodyTemplate& t, const std::vector<int>& dominant) {
         s = index((c - wristPoint).dot(down) > 0 ? hand : forearm);
     }
   }
-  // The neck is a band along its axis around the level of the Adam's apple, whatever the
-  // trapezius and jaw blends make of the dominance there.
+  // The neck is a band along its axis around the level of the Adam's apple (where its girth is
+  // taken), whatever the trapezius and jaw blends make of the dominance there.
   const Vec3 neckAxis = (k.neckTop - k.neckBase).normalized();
+  const double apple = 28.0; // the infrathyroid's station along the neck (defineLandmarks)
   for (int f = 0; f < m.faceCount(); ++f) {
     int& s = t.faceSegment[std::size_t(f)];
-    if (s != index(Segment::Torso) && s != index(Segment::Neck) && s != index(Segment::Head)) continue;
     const Vec3 c = centroid(m, f) - k.neckBase;
     const double along = c.dot(neckAxis);
     const double radial = (c - along * neckAxis).norm();
-    if (along > 0.0 && along < 100.0 && radial < 75.0) s = index(Segment::Neck);
+    const bool inBand = along > apple - 28.0 && along < apple + 40.0 && radial < 90.0;
+    if (inBand && (s == index(Segment::Torso) || s == index(Segment::Neck) || s == index(Segment::Head)))
+      s = index(Segment::Neck);
+    else if (s == index(Segment::Neck))
+      s = along < apple ? index(Segment::Torso) : index(Segment::Head);
   }
   std::vector<BodyPart> parts(segmentCount);
   for (int s = 0; s < segmentCount; ++s) parts[std::size_t(s)].name = std::string(nameOf(Segment(s)));
@@ -225,7 +229,7 @@ void defineLandmarks(BodyTemplate& t) {
     return [&find, segs](int v, const Vec3& p) { return find.in(v, segs) && std::abs(p.x()) < find.band(6); };
   };
   lm["cervicale"] = find.nearest(onCore(t, S::Neck, 0, 35, -neckB(35)), midline({S::Neck, S::Torso}), "cervicale");
-  lm["infrathyroid"] = find.nearest(onCore(t, S::Neck, 0, 28, coreSlice(t, S::Neck, 28).frontDepth),
+  lm["infrathyroid"] = find.nearest(onCore(t, S::Neck, 0, 28, coreSlice(t, S::Neck, 28).frontDepth), // see defineParts
                                     midline({S::Neck}), "infrathyroid");
   lm["neck_back_low"] = find.nearest(onCore(t, S::Neck, 0, 50, -neckB(50)), midline({S::Neck}), "neck back");
   lm["neck_back_high"] = find.nearest(onCore(t, S::Neck, 0, 130, -neckB(130)), midline({S::Neck}), "neck back");
