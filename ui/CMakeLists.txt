@@ -6,6 +6,7 @@ add_library(mensura_ui STATIC
   DesignSession.cpp
   ErrorTable.cpp
   Icons.cpp
+  LatencyProbe.cpp
   MainWindow.cpp
   MeasurementPanel.cpp
   ModelLoader.cpp

@@ -8,6 +8,7 @@
 #include "render/SurfaceDifference.h"
 #include "ui/ErrorTable.h"
 #include "ui/Icons.h"
+#include "ui/LatencyProbe.h"
 #include "ui/MeasurementPanel.h"
 #include "ui/ParametersPanel.h"
 #include "ui/Report.h"
@@ -29,7 +30,6 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QRandomGenerator>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -62,13 +62,6 @@ Vertices meanShape(const Model& model) {
   Vertices v(model.vertexCount(), 3);
   asShapeVector(v) = model.shapeSpace.mean;
   return v;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 bool writeImage(const QImage& image, const QString& file, QString* error) {
@@ -375,8 +368,14 @@ void MainWindow::buildActions() {
 
 void MainWindow::restoreSettings() {
   QSettings settings;
-  if (!restoreGeometry(settings.value("window/geometry").toByteArray())) resize(1280, 800);
-  restoreState(settings.value("window/state").toByteArray());
+  if (!restoreGeometry(settings.value("window/geometry").toByteArray())) resize(1400, 900);
+  if (!restoreState(settings.value("window/state").toByteArray())) {
+    const QList<QDockWidget*> docks = findChildren<QDockWidget*>();
+    QList<QDockWidget*> left, right;
+    for (QDockWidget* d : docks) (dockWidgetArea(d) == Qt::LeftDockWidgetArea ? left : right) << d;
+    resizeDocks(left, QList<int>(left.size(), 420), Qt::Horizontal);
+    resizeDocks(right, QList<int>(right.size(), 470), Qt::Horizontal);
+  }
   if (const auto u =
           render::lengthUnitFromString(settings.value("unit", "cm").toString().toStdString()))
     session_.setUnit(*u);
@@ -490,7 +489,11 @@ void MainWindow::afterStartupModel() {
     QApplication::exit(1);
     return;
   }
-  if (latencyRunsLeft_ > 0) QTimer::singleShot(200, this, &MainWindow::runLatencyStep);
+  if (latencyRunsLeft_ > 0) {
+    // Start from a settled first body.
+    QTimer::singleShot(500, this, &MainWindow::runLatencyProbe);
+    return;
+  }
   maybeFinishAutomation();
 }
 
@@ -810,52 +813,15 @@ void MainWindow::pinReference() {
   statusText_->setText(tr("The current body is the reference now"));
 }
 
-void MainWindow::runLatencyStep() {
-  // Alternates two cases on the circumference and height sliders: a move from rest (wait for
-  // the final frame), and a burst of moves 30 ms apart while the prediction of the previous one
-  // runs (the input latency under load).
-  if (latencyRunsLeft_ <= 0) return;
-  std::vector<int> candidates;
-  for (int i = 0; i < session_.count(); ++i)
-    if (session_.definition(i).group != MeasurementGroup::Breadths) candidates.push_back(i);
-  if (candidates.empty()) {
-    latencyRunsLeft_ = 0;
-    return;
-  }
-  auto* rng = QRandomGenerator::global();
-  const int index = candidates[std::size_t(rng->bounded(int(candidates.size())))];
-  MeasurementRow* row = panel_->row(index);
-  const int burst = latencyRunsLeft_ % 2 ? 5 : 1;
-  for (int k = 0; k < burst; ++k) {
-    QTimer::singleShot(30 * k, this, [row, rng] {
-      row->slider()->setValue(sliderSteps / 4 + rng->bounded(sliderSteps / 2));
-    });
-  }
-  --latencyRunsLeft_;
-  // Next step once this one's final frame is drawn.
-  auto* wait = new QTimer(this);
-  wait->setInterval(20);
-  const std::size_t finals = latency_.finalFrame.size();
-  connect(wait, &QTimer::timeout, this, [this, wait, finals, burst] {
-    static int ticks = 0;
-    if (latency_.finalFrame.size() <= finals || ++ticks < burst * 2) return;
-    ticks = 0;
-    wait->deleteLater();
-    if (latencyRunsLeft_ > 0) {
-      runLatencyStep();
-      return;
-    }
-    std::printf("{\"requests\": %zu, \"firstFrameMedianMs\": %.1f, \"finalFrames\": %zu, "
-                "\"finalFrameMedianMs\": %.1f, \"firstFrameMaxMs\": %.1f}\n",
-                latency_.firstFrame.size(), median(latency_.firstFrame), latency_.finalFrame.size(),
-                median(latency_.finalFrame),
-                latency_.firstFrame.empty()
-                    ? 0.0
-                    : *std::max_element(latency_.firstFrame.begin(), latency_.firstFrame.end()));
+void MainWindow::runLatencyProbe() {
+  auto* probe = new LatencyProbe(*this, latencyRunsLeft_);
+  latencyRunsLeft_ = 0;
+  connect(probe, &LatencyProbe::done, this, [](QString json) {
+    std::printf("%s\n", qPrintable(json));
     std::fflush(stdout);
     QApplication::exit(0);
   });
-  wait->start();
+  probe->start();
 }
 
 } // namespace mensura::ui

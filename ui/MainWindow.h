@@ -117,7 +117,7 @@ private:
   void updateStatus();
   void afterStartupModel();
   void maybeFinishAutomation();
-  void runLatencyStep();
+  void runLatencyProbe();
 
   DesignSession session_;
   ModelLoader loader_;

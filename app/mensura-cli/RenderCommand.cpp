@@ -6,6 +6,8 @@
 
 #include "core/common/InputError.h"
 #include "core/io/MeshFile.h"
+#include "core/io/TrainingSetFile.h"
+#include "core/measure/Measurer.h"
 #include "render/BodyScene.h"
 #include "render/ColorMaps.h"
 #include "render/Snapshot.h"
@@ -58,7 +60,14 @@ int runRender(int argc, char** argv) {
       .option("view", "VIEW[,VIEW...]", "front, side, back or top", "front")
       .option("out", "PNG", "the picture to write")
       .option("size", "WxH", "size of each tile in pixels", "600x900")
-      .option("up", "AXIS", "the body's up axis: x, y or z, optionally negated (-z)", "y")
+      .option("set", "DIR",
+              "a training-set folder: its up/front axes, and its measurements for "
+              "--overlays")
+      .flag("overlays", "draw the set's measurements (coloured by their error against "
+                        "--reference when given)")
+      .option("up", "AXIS",
+              "the body's up axis: x, y or z, optionally negated (-z); default y, "
+              "or the set's")
       .option("front", "AXIS",
               "the direction the body faces (default: z for up y, -y for up z, "
               "y for up x)")
@@ -78,9 +87,20 @@ int runRender(int argc, char** argv) {
   }
   if (views.empty()) throw UsageError("--view needs at least one view");
   const auto [width, height] = parseSize(cl.text("size"));
-  const Eigen::Vector3d up = parseAxis(cl.text("up"), "up");
+  std::optional<TrainingSet> set;
+  if (cl.given("set")) {
+    TrainingSetLoadOptions options;
+    options.loadSubjects = false; // axes and measurement definitions only
+    set = loadTrainingSet(cl.text("set"), options);
+  }
+  if (cl.given("overlays") && !set) throw UsageError("--overlays needs --set DIR");
+  const Eigen::Vector3d up = set && !cl.given("up")
+                                 ? set->measurementSet.up
+                                 : parseAxis(cl.given("up") ? cl.text("up") : "y", "up");
   Eigen::Vector3d front;
-  if (cl.given("front")) {
+  if (set && !cl.given("front") && !cl.given("up")) {
+    front = set->measurementSet.front;
+  } else if (cl.given("front")) {
     front = parseAxis(cl.text("front"), "front");
   } else {
     front = up.cwiseAbs().y() > 0   ? Eigen::Vector3d::UnitZ()
@@ -125,11 +145,28 @@ int runRender(int argc, char** argv) {
     if (range <= 0) range = render::niceNumberAbove(largest);
   }
 
+  std::optional<Measurer> measurer;
+  if (cl.given("overlays")) measurer.emplace(set->templateMesh.faces, set->measurementSet);
+
   render::BodyScene scene;
   scene.setAxes(up, front);
   std::vector<render::Image> tiles;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     scene.setMesh(meshes[m].vertices, meshes[m].faces);
+    if (measurer) {
+      if (meshes[m].faces != measurer->faces())
+        throw InputError(meshPaths[m],
+                         "does not have the set's topology (its faces differ from the "
+                         "template's), so the set's measurements do not apply");
+      std::vector<render::MeasurementOverlay> overlays;
+      for (int k = 0; k < measurer->count(); ++k) {
+        render::MeasurementOverlay o{k, measurer->linearise(k, meshes[m].vertices), std::nullopt};
+        if (reference)
+          o.errorMm = o.linearisation.value - measurer->measure(k, reference->vertices);
+        overlays.push_back(std::move(o));
+      }
+      scene.setOverlays(std::move(overlays));
+    }
     if (reference) {
       scene.setColourMap(distances[m], "Signed distance", *unit, range);
       if (const int bad = scene.nonFiniteColourValues())

@@ -1,0 +1,338 @@
+// The designer as a user drives it (under xvfb-run): sliders moved with QTest give bodies that
+// meet them, rapid moves coalesce, files written load back, screenshots show the body and the
+// colour map, a bad training set is a dialog, and undo/redo restore values.
+#include "ui/MainWindow.h"
+
+#include "TestPopulation.h"
+#include "core/io/MeshFile.h"
+#include "core/io/TrainingSetFile.h"
+#include "ui/ErrorTable.h"
+#include "ui/MeasurementPanel.h"
+#include "ui/SurfaceFormat.h"
+#include "ui/Viewport.h"
+
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QToolButton>
+#include <QtTest>
+
+using namespace mensura;
+using namespace mensura::ui;
+
+namespace {
+const LoadedModel& loaded() {
+  static const LoadedModel m = prepareModel(test::testModel(), "test population");
+  return m;
+}
+
+// Pixels that are clearly red or clearly blue (the diverging map's ends).
+std::pair<int, int> redAndBlue(const QImage& image) {
+  int red = 0, blue = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      red += c.red() > c.blue() + 60 && c.red() > c.green() + 40;
+      blue += c.blue() > c.red() + 60;
+    }
+  return {red, blue};
+}
+
+int distinctColours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 3)
+    for (int x = 0; x < image.width(); x += 3) colours.insert(image.pixel(x, y));
+  return int(colours.size());
+}
+} // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+public:
+  static void initMain() {
+    ui::setDefaultSurfaceFormat();
+    QStandardPaths::setTestModeEnabled(true); // settings and caches of the test's own
+  }
+
+private:
+  std::unique_ptr<MainWindow> window_;
+  QTemporaryDir dir_;
+  int waist_ = -1, stature_ = -1;
+
+  DesignSession& session() { return window_->session(); }
+  MeasurementRow* row(int i) { return window_->measurementPanel()->row(i); }
+  void waitForFinal() {
+    QTRY_VERIFY_WITH_TIMEOUT(session().isFinal(), 20000);
+    QCoreApplication::processEvents();
+  }
+  double measured(int i) { return loaded().measurer->measure(i, session().result()->result.vertices); }
+
+  // Runs `action`, expecting it to open a modal message box; returns the box's text.
+  QString dialogTextOf(const std::function<void()>& action) {
+    QString text;
+    QTimer poll;
+    poll.setInterval(20);
+    connect(&poll, &QTimer::timeout, this, [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        text = box->text();
+        box->accept();
+      }
+    });
+    poll.start();
+    action();
+    QElapsedTimer waited;
+    waited.start();
+    while (text.isEmpty() && waited.elapsed() < 20000) QTest::qWait(20);
+    return text;
+  }
+
+private slots:
+  void initTestCase() {
+    QSettings().clear();
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1200, 800);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    session().setModel(loaded());
+    waist_ = session().model().measurementSet.indexOf("waist_circumference");
+    stature_ = session().model().measurementSet.indexOf("stature");
+    waitForFinal();
+  }
+  void init() {
+    session().resetAll();
+    session().undoStack()->clear();
+    window_->setColourMap(ColourMap::None);
+    waitForFinal();
+  }
+  void cleanupTestCase() { window_.reset(); }
+
+  void sliderGivesABodyWithThatMeasurement() {
+    QSlider* slider = row(waist_)->slider();
+    slider->setFocus();
+    QTest::keyClick(slider, Qt::Key_PageUp);
+    QTest::keyClick(slider, Qt::Key_PageUp);
+    const auto target = session().targets()[std::size_t(waist_)];
+    QVERIFY(target.has_value());
+    QVERIFY(row(waist_)->pinButton()->isChecked()); // moving a slider pins it
+    waitForFinal();
+    QVERIFY2(std::abs(measured(waist_) - *target) < 1.0,
+             qPrintable(QString("measured %1, target %2").arg(measured(waist_)).arg(*target)));
+    // The badge and the table report the same.
+    QVERIFY(row(waist_)->badge()->text().contains("mm"));
+    QCOMPARE(window_->errorTable()->rowCount(), session().count());
+  }
+
+  void fiftyRapidChangesCoalesce() {
+    const PredictionWorker::Counters before = session().worker().counters();
+    QSlider* slider = row(stature_)->slider();
+    slider->setFocus();
+    for (int i = 0; i < 50; ++i) QTest::keyClick(slider, Qt::Key_Right);
+    waitForFinal();
+    const PredictionWorker::Counters after = session().worker().counters();
+    QCOMPARE(after.requested - before.requested, 50);
+    qInfo("50 moves: %d started, %d completed, %d cancelled", after.started - before.started,
+          after.completed - before.completed, after.cancelled - before.cancelled);
+    QVERIFY2(after.completed - before.completed <= 3,
+             qPrintable(QString("%1 predictions completed").arg(after.completed - before.completed)));
+    const double last = *session().targets()[std::size_t(stature_)];
+    QCOMPARE(session().result()->result.measurements[std::size_t(stature_)].target, last);
+    QVERIFY(std::abs(measured(stature_) - last) < 1.0);
+  }
+
+  void typedValuesBeyondTheRangeAreFlaggedNotRefused() {
+    const MeasurementRange& r = session().range(waist_);
+    QDoubleSpinBox* spin = row(waist_)->spinBox();
+    const double beyond = r.high + 3 * r.sd; // mm
+    spin->setValue(render::fromMillimetres(beyond, session().unit()));
+    QVERIFY(std::abs(*session().targets()[std::size_t(waist_)] - beyond) < 0.1);
+    QCOMPARE(row(waist_)->slider()->value(), sliderSteps); // the slider stops at its end
+    QVERIFY(row(waist_)->findChildren<QLabel*>().size() > 0);
+    bool flagged = false;
+    for (QLabel* l : row(waist_)->findChildren<QLabel*>())
+      flagged |= l->isVisible() && l->toolTip().contains("4 SD");
+    QVERIFY(flagged);
+    waitForFinal(); // and it is predicted, not refused
+  }
+
+  void undoAndRedoRestoreValues() {
+    QSlider* slider = row(waist_)->slider();
+    slider->setFocus();
+    QTest::keyClick(slider, Qt::Key_PageUp);
+    const auto first = session().targets()[std::size_t(waist_)];
+    QTest::keyClick(slider, Qt::Key_PageUp);
+    const auto second = session().targets()[std::size_t(waist_)];
+    QVERIFY(first && second && *first != *second);
+    session().undoStack()->undo();
+    QCOMPARE(session().targets()[std::size_t(waist_)], first);
+    QCOMPARE(row(waist_)->slider()->value(), slider->value());
+    QVERIFY(std::abs(row(waist_)->spinBox()->value() - render::fromMillimetres(*first, session().unit())) < 0.01);
+    session().undoStack()->undo();
+    QVERIFY(!session().targets()[std::size_t(waist_)]);
+    QVERIFY(!row(waist_)->pinButton()->isChecked());
+    session().undoStack()->redo();
+    session().undoStack()->redo();
+    QCOMPARE(session().targets()[std::size_t(waist_)], second);
+    waitForFinal();
+    QVERIFY(std::abs(measured(waist_) - *second) < 1.0);
+  }
+
+  void unpinAndResetRestoreInference() {
+    session().setTarget(waist_, 900.0);
+    waitForFinal();
+    QTest::mouseClick(row(waist_)->resetButton(), Qt::LeftButton);
+    QVERIFY(!session().targets()[std::size_t(waist_)]);
+    waitForFinal();
+    QVERIFY(session().result()->result.measurements[std::size_t(waist_)].inferred);
+    QTest::mouseClick(row(waist_)->pinButton(), Qt::LeftButton); // pins the shown value
+    QVERIFY(session().targets()[std::size_t(waist_)].has_value());
+  }
+
+  void exportedBodiesLoadBack() {
+    session().setTarget(waist_, session().range(waist_).mean * 1.1);
+    waitForFinal();
+    for (const QString name : {"body.ply", "body.obj"}) {
+      const QString path = dir_.filePath(name);
+      QVERIFY(window_->exportBody(path, false));
+      const TriangleMesh back = readMesh(path.toStdString());
+      QCOMPARE(back.vertexCount(), session().model().vertexCount());
+      QCOMPARE(back.faces, session().model().faces);
+      QVERIFY((back.vertices - session().result()->result.vertices).cwiseAbs().maxCoeff() < 1e-3);
+    }
+    window_->setColourMap(ColourMap::DistanceToMean);
+    const QString coloured = dir_.filePath("coloured.ply");
+    QVERIFY(window_->exportBody(coloured, true));
+    const MeshContents contents = readMeshContents(coloured.toStdString());
+    QCOMPARE(int(contents.colors.rows()), session().model().vertexCount());
+    QVERIFY(contents.colors.cast<int>().colwise().maxCoeff().maxCoeff() > 0);
+  }
+
+  void reportsAreWritten() {
+    session().setTarget(waist_, 850.0);
+    waitForFinal();
+    const QString csv = dir_.filePath("report.csv"), json = dir_.filePath("report.json");
+    QVERIFY(window_->exportReport(csv));
+    QVERIFY(window_->exportReport(json));
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QStringList lines = QString(f.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), session().count() + 1);
+    QVERIFY(lines[0].startsWith("measurement,label,source"));
+    QVERIFY(lines.filter("waist_circumference,").first().contains(",set,"));
+  }
+
+  void designsRoundTrip() {
+    session().setTarget(waist_, 830.0);
+    session().setTarget(stature_, 1750.0);
+    const QString path = dir_.filePath("d.mensura-design.json");
+    QVERIFY(window_->saveDesign(path));
+    session().resetAll();
+    QVERIFY(window_->openDesign(path));
+    QCOMPARE(session().targets()[std::size_t(waist_)], std::optional<double>(830.0));
+    QCOMPARE(session().targets()[std::size_t(stature_)], std::optional<double>(1750.0));
+    waitForFinal();
+  }
+
+  void csvRowsImport() {
+    const QString path = dir_.filePath("people.csv");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("subjectid,stature,waist_circumference\n1,1700,800\n2,1820,910\n");
+    f.close();
+    QVERIFY(window_->importMeasurements(path, 1));
+    QCOMPARE(session().targets()[std::size_t(stature_)], std::optional<double>(1820.0));
+    QCOMPARE(session().targets()[std::size_t(waist_)], std::optional<double>(910.0));
+    session().undoStack()->undo(); // one step
+    QVERIFY(!session().targets()[std::size_t(stature_)]);
+    window_->setInteractive(false); // a missing row is an error, reported (not a crash)
+    QVERIFY(!window_->importMeasurements(path, 7));
+    QVERIFY(window_->lastError().contains("people.csv"));
+    window_->setInteractive(true);
+  }
+
+  void screenshotShowsTheBodyAndTheMap() {
+    window_->setOverlaysVisible(false); // their blue would count as the map's
+    QTest::qWait(100);
+    const QString plain = dir_.filePath("plain.png");
+    QVERIFY(window_->saveScreenshot(plain));
+    const QImage a(plain);
+    QVERIFY(!a.isNull());
+    QCOMPARE(a.size(), window_->viewport()->size() * window_->viewport()->devicePixelRatio());
+    QVERIFY(distinctColours(a) > 50); // a shaded body, not a blank frame
+    const auto [red0, blue0] = redAndBlue(a);
+
+    session().setTarget(waist_, session().range(waist_).mean + 3 * session().range(waist_).sd);
+    waitForFinal();
+    window_->setColourMap(ColourMap::DistanceToMean);
+    QTest::qWait(100);
+    const QString mapped = dir_.filePath("mapped.png");
+    QVERIFY(window_->saveScreenshot(mapped));
+    const auto [red, blue] = redAndBlue(QImage(mapped));
+    // A wider waist than the mean body's: red on the body (outside), and the scale's blue end.
+    QVERIFY2(red > red0 + 500, qPrintable(QString("red %1 (before %2)").arg(red).arg(red0)));
+    QVERIFY2(blue > blue0 + 100, qPrintable(QString("blue %1 (before %2)").arg(blue).arg(blue0)));
+    window_->setOverlaysVisible(true);
+  }
+
+  void pinnedReferenceIsZeroDistance() {
+    window_->pinReference();
+    QCOMPARE(window_->colourMap(), ColourMap::DistanceToReference);
+    const std::vector<render::Rgb> colours = window_->viewport()->scene().vertexColours();
+    // The body against itself: every vertex the map's centre colour.
+    for (const render::Rgb& c : colours) QCOMPARE(c, render::divergingColour(0.0, 1.0));
+  }
+
+  void pickingAMeasurementFocusesItsRow() {
+    emit window_->viewport()->measurementPicked(stature_);
+    // (Without a window manager the window may not be active: ask where its focus is.)
+    QTRY_COMPARE(window_->focusWidget(), static_cast<QWidget*>(row(stature_)->spinBox()));
+    QCOMPARE(window_->viewport()->scene().highlight(), stature_);
+  }
+
+  void unitSwitchIsRemembered() {
+    session().setUnit(render::LengthUnit::Inch);
+    QVERIFY(row(waist_)->spinBox()->suffix().contains("in"));
+    QCOMPARE(QSettings().value("unit").toString(), QString("in"));
+    session().setUnit(render::LengthUnit::Millimetre);
+    QVERIFY(row(waist_)->spinBox()->suffix().contains("mm"));
+  }
+
+  void badTrainingSetIsADialogNotACrash() {
+    // A manifest that names a subject file that is not there.
+    const QString set = dir_.filePath("bad-set");
+    QDir().mkpath(set);
+    writeTrainingSet(set.toStdString(), test::testPopulation(3));
+    QVERIFY(QFile::remove(QDir(set).filePath("subjects/s2.ply")));
+    const auto* before = &session().model();
+    const QString text = dialogTextOf([&] { window_->openModelSource({ModelSource::Kind::TrainingSet, set}); });
+    QVERIFY2(text.contains("s2.ply"), qPrintable(text));
+    QCOMPARE(&session().model(), before); // the old model is still there
+    // And a folder that is not a training set at all.
+    const QString text2 = dialogTextOf([&] { window_->openModelSource({ModelSource::Kind::TrainingSet, dir_.path()}); });
+    QVERIFY2(text2.contains("manifest.json"), qPrintable(text2));
+  }
+
+  void aGoodTrainingSetOpensWithProgressAndIsCached() {
+    const QString set = dir_.filePath("good-set");
+    writeTrainingSet(set.toStdString(), test::testPopulation(12));
+    QSignalSpy ready(window_.get(), &MainWindow::modelReady);
+    QSignalSpy progress(&window_->loader(), &ModelLoader::progress);
+    window_->openModelSource({ModelSource::Kind::TrainingSet, set});
+    QTRY_VERIFY_WITH_TIMEOUT(ready.count() == 1, 30000);
+    QVERIFY(progress.count() > 0);
+    const QString cache = window_->loader().cacheFile({ModelSource::Kind::TrainingSet, set});
+    QVERIFY(QFileInfo::exists(cache));
+    waitForFinal();
+    session().setModel(loaded()); // back to the shared model for the other tests
+    waitForFinal();
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "MainWindowTest.moc"

@@ -1,0 +1,114 @@
+#include "ui/LatencyProbe.h"
+
+#include "ui/MainWindow.h"
+#include "ui/MeasurementPanel.h"
+
+#include <QRandomGenerator>
+#include <QSlider>
+
+#include <algorithm>
+
+namespace mensura::ui {
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return -1;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double maximum(const std::vector<double>& v) {
+  return v.empty() ? -1 : *std::max_element(v.begin(), v.end());
+}
+constexpr int burstMoves = 5, burstGapMs = 40;
+} // namespace
+
+LatencyProbe::LatencyProbe(MainWindow& window, int steps)
+    : QObject(&window), window_(window), steps_(steps) {
+  poll_.setInterval(5);
+  connect(&poll_, &QTimer::timeout, this, &LatencyProbe::stepFinished);
+  ticker_.setInterval(10);
+  ticker_.setTimerType(Qt::PreciseTimer);
+  connect(&ticker_, &QTimer::timeout, this, [this] {
+    const qint64 now = tickClock_.elapsed();
+    // Only while a prediction runs: that is when the GUI could stall.
+    if (lastTick_ >= 0 && !window_.session().isFinal())
+      tickLateness_.push_back(double(now - lastTick_ - ticker_.interval()));
+    lastTick_ = now;
+  });
+}
+
+void LatencyProbe::start() {
+  tickClock_.start();
+  ticker_.start();
+  step();
+}
+
+void LatencyProbe::step() {
+  DesignSession& session = window_.session();
+  // Sliders of every group but breadths, in turn.
+  std::vector<int> rows;
+  for (int i = 0; i < session.count(); ++i)
+    if (session.definition(i).group != MeasurementGroup::Breadths) rows.push_back(i);
+  QSlider* slider = window_.measurementPanel()->row(rows[std::size_t(step_) % rows.size()])->slider();
+  burst_ = step_ % 2 == 1;
+  finalsBefore_ = window_.latency().finalFrame.size();
+  firstFromRest_ = window_.latency().firstFrame.size();
+  auto* rng = QRandomGenerator::global();
+  const int moves = burst_ ? burstMoves : 1;
+  for (int k = 0; k < moves; ++k) {
+    QTimer::singleShot(k * burstGapMs, this, [this, slider, rng, k, moves] {
+      slider->setValue(sliderSteps / 4 + int(rng->bounded(sliderSteps / 2)));
+      if (k == moves - 1) {
+        awaited_ = window_.session().latestRequest();
+        poll_.start();
+      }
+    });
+  }
+}
+
+void LatencyProbe::stepFinished() {
+  const DesignSession& session = window_.session();
+  const LatencyLog& log = window_.latency();
+  // Done when the awaited request's final body has been drawn.
+  if (!session.result() || session.result()->id != awaited_ || log.finalFrame.size() <= finalsBefore_)
+    return;
+  poll_.stop();
+  std::vector<double>& first = burst_ ? burstFirst_ : restFirst_;
+  first.insert(first.end(), log.firstFrame.begin() + long(firstFromRest_), log.firstFrame.end());
+  (burst_ ? burstFinal_ : restFinal_).push_back(log.finalFrame.back());
+  if (++step_ < steps_) {
+    QTimer::singleShot(100, this, &LatencyProbe::step);
+    return;
+  }
+  ticker_.stop();
+  const PredictionWorker::Counters c = window_.session().worker().counters();
+  const QString json =
+      QString("{\"steps\": %1, \"vertices\": %2, \"measurements\": %3,\n"
+              " \"fromRest\": {\"moves\": %4, \"firstFrameMedianMs\": %5, \"finalFrameMedianMs\": %6, "
+              "\"finalFrameMaxMs\": %7},\n"
+              " \"whilePredicting\": {\"moves\": %8, \"firstFrameMedianMs\": %9, \"firstFrameMaxMs\": %10, "
+              "\"finalFrameMedianMs\": %11},\n"
+              " \"guiTimerLatenessMedianMs\": %12, \"guiTimerLatenessMaxMs\": %13,\n"
+              " \"predictions\": {\"requested\": %14, \"started\": %15, \"completed\": %16, \"cancelled\": %17}}")
+          .arg(steps_)
+          .arg(session.model().vertexCount())
+          .arg(session.count())
+          .arg(restFirst_.size())
+          .arg(median(restFirst_), 0, 'f', 1)
+          .arg(median(restFinal_), 0, 'f', 1)
+          .arg(maximum(restFinal_), 0, 'f', 1)
+          .arg(burstFirst_.size())
+          .arg(median(burstFirst_), 0, 'f', 1)
+          .arg(maximum(burstFirst_), 0, 'f', 1)
+          .arg(median(burstFinal_), 0, 'f', 1)
+          .arg(median(tickLateness_), 0, 'f', 1)
+          .arg(maximum(tickLateness_), 0, 'f', 1)
+          .arg(c.requested)
+          .arg(c.started)
+          .arg(c.completed)
+          .arg(c.cancelled);
+  emit done(json);
+}
+
+} // namespace mensura::ui
