@@ -9,6 +9,7 @@ add_library(mensura_render STATIC
   Snapshot.cpp
   SurfaceDifference.cpp
   Unit.cpp
+  Charts.cpp PictureStrip.cpp
 )
 target_include_directories(mensura_render PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(mensura_render PUBLIC mensura_core ${VTK_LIBRARIES} PRIVATE mensura_warnings)

@@ -13,6 +13,7 @@ int runBenchMeasure(int argc, char** argv); // BenchMeasure.cpp
 int runBenchLoad(int argc, char** argv);    // BenchLoad.cpp
 int runBenchMeshIo(int argc, char** argv);  // BenchMeshIo.cpp
 int runBenchPipeline(int argc, char** argv); // BenchPipeline.cpp
+int runBenchMakeHuman(int argc, char** argv); // BenchMakeHuman.cpp
 
 namespace {
 struct Suite {
@@ -27,6 +28,8 @@ constexpr Suite suites[] = {
     {"mesh-io", "read and write OBJ/PLY: file, parse, validate, encode, atomic write", runBenchMeshIo},
     {"pipeline", "predict: feature analysis, stage 1, stage 2 against mesh size and measurements",
      runBenchPipeline},
+    {"makehuman", "import-makehuman: load, morph and measure N subjects, then write the set",
+     runBenchMakeHuman},
 };
 } // namespace
 

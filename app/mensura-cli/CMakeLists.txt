@@ -5,14 +5,17 @@ add_executable(mensura-cli
   MeasureCommand.cpp
   BenchCommand.cpp
   ImportMakeHumanCommand.cpp
+  BenchMakeHuman.cpp
   BenchMeasure.cpp
   BenchLoad.cpp
   BenchMeshIo.cpp
   TrainCommand.cpp PredictCommand.cpp BenchPipeline.cpp
+  EvalCommand.cpp
 )
 target_link_libraries(mensura-cli PRIVATE mensura_core mensura_warnings)
 if(TARGET mensura_render) # not in GUI-less builds (the fuzz preset)
   target_sources(mensura-cli PRIVATE RenderCommand.cpp)
+  target_sources(mensura-cli PRIVATE EvalPlots.cpp)
   target_link_libraries(mensura-cli PRIVATE mensura_render)
   target_compile_definitions(mensura-cli PRIVATE MENSURA_CLI_HAS_RENDER)
 endif()

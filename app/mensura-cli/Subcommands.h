@@ -15,6 +15,7 @@ int runBench(int argc, char** argv);
 int runImportMakeHuman(int argc, char** argv);
 int runTrain(int argc, char** argv);
 int runPredict(int argc, char** argv);
+int runEval(int argc, char** argv);
 #ifdef MENSURA_CLI_HAS_RENDER
 int runRender(int argc, char** argv);
 #endif
@@ -28,6 +29,8 @@ inline constexpr Subcommand subcommands[] = {
     {"train", "build a model (PCA shape space, feature analysis) from a training set", runTrain},
     {"predict", "predict a body from measurements (JSON or ANSUR CSV rows) with a model",
      runPredict},
+    {"eval", "reproduce the paper's experiments: protocols x methods, JSON/Markdown tables, plots",
+     runEval},
 #ifdef MENSURA_CLI_HAS_RENDER
     {"render", "render meshes offscreen to a PNG (views side by side; needs an X display)",
      runRender},

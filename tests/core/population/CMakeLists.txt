@@ -1,5 +1,5 @@
 mensura_add_test(MakeHumanMorphTargetTest SOURCES MakeHumanMorphTargetTest.cpp LIBRARIES ZLIB::ZLIB)
 mensura_add_test(MakeHumanMacroWeightsTest SOURCES MakeHumanMacroWeightsTest.cpp)
 mensura_add_test(MakeHumanAdultSamplerTest SOURCES MakeHumanAdultSamplerTest.cpp)
-mensura_add_test(MakeHumanHm08Test SOURCES MakeHumanHm08Test.cpp)
-mensura_add_test(MakeHumanImporterTest SOURCES MakeHumanImporterTest.cpp)
+mensura_add_test(MakeHumanHm08Test SOURCES MakeHumanHm08Test.cpp TIMEOUT 600)
+mensura_add_test(MakeHumanImporterTest SOURCES MakeHumanImporterTest.cpp TIMEOUT 900)

@@ -115,17 +115,14 @@ private slots:
   }
 
   void sameSeedSameSetOtherSeedOtherSet() {
-    const TrainingSet a = importMakeHuman(optionsFor(4, 99));
-    const TrainingSet b = importMakeHuman(optionsFor(4, 99));
-    const TrainingSet c = importMakeHuman(optionsFor(4, 100));
-    for (int i = 0; i < 4; ++i) {
+    const TrainingSet a = importMakeHuman(optionsFor(3, 99));
+    const TrainingSet b = importMakeHuman(optionsFor(5, 99)); // subject i does not depend on N
+    const TrainingSet c = importMakeHuman(optionsFor(3, 100));
+    for (int i = 0; i < 3; ++i) {
       QVERIFY(a.subjects[i].vertices == b.subjects[i].vertices);
       QCOMPARE(a.subjects[i].metadata, b.subjects[i].metadata);
       QVERIFY((a.subjects[i].vertices - c.subjects[i].vertices).cwiseAbs().maxCoeff() > 1.0);
     }
-    // Subject i does not depend on how many are drawn.
-    const TrainingSet longer = importMakeHuman(optionsFor(6, 99));
-    QVERIFY(longer.subjects[3].vertices == a.subjects[3].vertices);
   }
 
   void missingOrBrokenDataIsAnInputError() {

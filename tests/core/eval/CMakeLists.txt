@@ -1,0 +1,1 @@
+mensura_add_test(SharedGplvmTest SOURCES SharedGplvmTest.cpp)
