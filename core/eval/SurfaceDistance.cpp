@@ -1,5 +1,7 @@
 #include "core/eval/SurfaceDistance.h"
 
+#include <Eigen/Geometry> // cross(): without it the template is declared but never instantiated
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
