@@ -11,6 +11,7 @@ add_executable(mensura-cli
   BenchMeshIo.cpp
   TrainCommand.cpp PredictCommand.cpp BenchPipeline.cpp
   EvalCommand.cpp
+  SynthCommand.cpp
 )
 target_link_libraries(mensura-cli PRIVATE mensura_core mensura_warnings)
 if(TARGET mensura_render) # not in GUI-less builds (the fuzz preset)

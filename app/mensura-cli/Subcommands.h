@@ -16,6 +16,7 @@ int runImportMakeHuman(int argc, char** argv);
 int runTrain(int argc, char** argv);
 int runPredict(int argc, char** argv);
 int runEval(int argc, char** argv);
+int runSynth(int argc, char** argv);
 #ifdef MENSURA_CLI_HAS_RENDER
 int runRender(int argc, char** argv);
 #endif
@@ -26,6 +27,8 @@ inline constexpr Subcommand subcommands[] = {
     {"bench", "time the core: loading, measuring, predicting (medians)", runBench},
     {"import-makehuman", "write a training set of adults from MakeHuman's CC0 body and targets",
      runImportMakeHuman},
+    {"synth", "write the built-in training population (synthetic bodies sampled from ANSUR II)",
+     runSynth},
     {"train", "build a model (PCA shape space, feature analysis) from a training set", runTrain},
     {"predict", "predict a body from measurements (JSON or ANSUR CSV rows) with a model",
      runPredict},

@@ -1,4 +1,4 @@
-target_sources(mensura_core PRIVATE BodyMeasurements.cpp)
+target_sources(mensura_core PRIVATE BodyMeasurements.cpp AnsurStatistics.cpp)
 target_sources(mensura_core PRIVATE
   makehuman/MorphTarget.cpp makehuman/MacroWeights.cpp makehuman/Random.cpp
   makehuman/BaseMesh.cpp makehuman/MorphModel.cpp makehuman/Hm08Landmarks.cpp
@@ -8,4 +8,4 @@ target_sources(mensura_core PRIVATE
   synthetic/Profile.cpp synthetic/SdfPrimitives.cpp synthetic/BodyShape.cpp
   synthetic/ZeroLevelSetMesher.cpp synthetic/SurfaceRemesher.cpp synthetic/SegmentMap.cpp
   synthetic/BodyTemplate.cpp synthetic/TemplateLandmarks.cpp synthetic/BodyDeformer.cpp
-  synthetic/BodyFitter.cpp)
+  synthetic/BodyFitter.cpp synthetic/SubjectSampler.cpp synthetic/SyntheticPopulation.cpp)

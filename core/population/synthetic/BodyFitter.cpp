@@ -81,7 +81,7 @@ struct BodyFitter::Geometry {
   std::array<std::vector<int>, 2> arm, leg; // [left, right]
   std::vector<int> trunk;                   // torso and thighs
   double clearance;                         // vertex distance below which limbs move apart
-  Eigen::PartialPivLU<Eigen::MatrixXd> jacobian; // of the driver measurements, at the template
+  Eigen::VectorXd diagonal; // of the Jacobian of the driver measurements, at the template
 };
 
 struct BodyFitter::Parameters {
@@ -264,7 +264,7 @@ BodyFitter::BodyFitter(const BodyTemplate& t)
       jac(Eigen::Index(i), Eigen::Index(j)) =
           (coordinate(ds[i], m[Eigen::Index(i)]) - coordinate(ds[i], m0[Eigen::Index(i)])) / delta;
   }
-  g->jacobian = jac.partialPivLu();
+  g->diagonal = jac.diagonal();
 }
 
 BodyFitter::Parameters BodyFitter::initialParameters(const BodyTargets& targets) const {
@@ -489,7 +489,11 @@ double BodyFitter::correct(Parameters& p, const BodyTargets& targets, const Vert
     }
   }
   // A quasi-Newton step with the template's Jacobian, limited per parameter.
-  const Eigen::VectorXd step = g.jacobian.solve(residual);
+  // Each parameter by its own measurement's sensitivity (the Jacobian's diagonal): the coupled
+  // solve amplified the cross terms into steps that left the body's valid range.
+  Eigen::VectorXd step(residual.size());
+  for (Eigen::Index i = 0; i < residual.size(); ++i)
+    step[i] = residual[i] / std::clamp(g.diagonal[i], 0.3, 3.0);
   for (std::size_t i = 0; i < ds.size(); ++i) {
     double& x = ds[i].parameter(p);
     const double limit = ds[i].multiplicative ? 0.2 : 60.0;
@@ -563,16 +567,16 @@ Vertices BodyFitter::fit(const BodyTargets& targets, FitReport* report) const {
   std::string worstName;
   double worst = 1.0;
   int iterations = 0;
-  // Fixed-point steps until the measurements match; then the limbs are checked for clearance,
-  // and if they had to move, the fit continues from there.
-  for (int round = 0; round < 4; ++round) {
-    for (int step = 0; step < 8; ++step) {
-      v = deformer_.deform(pose(p));
-      ++iterations;
-      worst = correct(p, targets, v, worstName);
-      if (worst < 2e-4) break;
-    }
-    if (!separateLimbs(p, v)) break;
+  // Fixed-point steps until the measurements match; the limbs are checked for clearance when
+  // the fit is close and every few steps, and if they had to move, the fit continues.
+  constexpr int maxSteps = 40;
+  for (int step = 0; step < maxSteps; ++step) {
+    v = deformer_.deform(pose(p));
+    ++iterations;
+    worst = correct(p, targets, v, worstName);
+    const bool close = worst < 1e-3;
+    if ((close || step % 6 == 5) && separateLimbs(p, v)) continue;
+    if (close) break;
   }
   if (report) {
     report->iterations = iterations;

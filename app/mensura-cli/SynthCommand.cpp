@@ -1,0 +1,91 @@
+// mensura-cli synth: the built-in population as a training-set folder: the synthetic template
+// deformed to subjects whose measurements are sampled from ANSUR II per sex; optionally a
+// report comparing the measured population with ANSUR II.
+#include "CommandLine.h"
+#include "Subcommands.h"
+
+#include "core/io/AtomicFile.h"
+#include "core/io/TrainingSetFile.h"
+#include "core/population/makehuman/AnsurComparison.h"
+#include "core/population/synthetic/SyntheticPopulation.h"
+
+#include <chrono>
+#include <cstdio>
+
+namespace mensura::cli {
+
+int runSynth(int argc, char** argv) {
+  CommandLine cl("mensura-cli synth",
+                 "write Mensura's built-in training population: one body template (an SDF of\n"
+                 "blended sections, meshed once) deformed to subjects whose measurements are\n"
+                 "sampled from ANSUR II per-sex means, SDs and correlations (embedded)");
+  cl.option("out", "DIR", "training-set folder to write")
+      .option("subjects", "N", "number of subjects", "100")
+      .option("seed", "S", "random seed (the same seed gives the same set)", "1")
+      .option("sex", "mixed|male|female", "sex of the subjects; mixed alternates", "mixed")
+      .option("resolution", "low|medium|high",
+              "template size: low 12k, medium 48k (24k vertices), high 60k triangles", "medium")
+      .option("threads", "N", "worker threads (0: one per core)", "0")
+      .option("report", "FILE",
+              "also write the measured population against ANSUR II per sex (Markdown)")
+      .option("ansur", "DIR", "ANSUR II folder for --report", "../shared/data/ansur2");
+  if (!cl.parse(argc, argv)) return 0;
+
+  synth::SyntheticOptions options;
+  const std::filesystem::path out = cl.required("out");
+  options.subjects = cl.integer("subjects");
+  if (options.subjects < 1) throw UsageError("--subjects must be at least 1");
+  const double seed = cl.number("seed");
+  if (seed < 0 || seed > 9.0e15 || seed != static_cast<double>(static_cast<long long>(seed)))
+    throw UsageError("--seed must be a whole number from 0 to 9e15");
+  options.seed = static_cast<std::uint64_t>(seed);
+  const std::string sex = cl.text("sex");
+  if (sex == "male")
+    options.sex = synth::SexMix::Male;
+  else if (sex == "female")
+    options.sex = synth::SexMix::Female;
+  else if (sex != "mixed")
+    throw UsageError("--sex must be mixed, male or female, not '" + sex + "'");
+  const std::string resolution = cl.text("resolution");
+  if (resolution == "low")
+    options.resolution = synth::Resolution::Low;
+  else if (resolution == "high")
+    options.resolution = synth::Resolution::High;
+  else if (resolution != "medium")
+    throw UsageError("--resolution must be low, medium or high, not '" + resolution + "'");
+  options.threads = cl.integer("threads");
+  if (options.threads < 0) throw UsageError("--threads must be 0 or more");
+
+  synth::SyntheticReport report;
+  const TrainingSet set = synth::generateSyntheticPopulation(options, &report);
+  const auto built = std::chrono::steady_clock::now();
+  writeTrainingSet(out, set);
+  const double writing =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count();
+  std::printf("%s: %d subjects of %d vertices / %d triangles, %zu measurements\n"
+              "time: %.2f s template, %.2f s subjects (%.3f s each, wall clock), %.2f s "
+              "writing; worst fit error %.2f%% (%s)\n",
+              out.string().c_str(), options.subjects, set.templateMesh.vertexCount(),
+              set.templateMesh.faceCount(), set.measurementSet.measurements.size(),
+              report.secondsTemplate, report.secondsSubjects,
+              report.secondsSubjects / options.subjects, writing, 100.0 * report.worstFitError,
+              report.worstFitMeasurement.c_str());
+
+  if (cl.given("report")) {
+    const std::filesystem::path reportFile = cl.text("report");
+    const auto rows = makehuman::compareWithAnsur(set.measurementSet, report.measurements,
+                                                  report.sexes, cl.text("ansur"));
+    char header[512];
+    std::snprintf(header, sizeof header,
+                  "# Built-in population vs ANSUR II\n\n%d subjects, seed %llu, %s resolution "
+                  "(%d vertices). Set: %s\n\n",
+                  options.subjects, static_cast<unsigned long long>(options.seed),
+                  synth::toString(options.resolution), set.templateMesh.vertexCount(),
+                  out.string().c_str());
+    writeFileAtomically(reportFile, std::string(header) + makehuman::comparisonMarkdown(rows));
+    std::printf("report: %s\n", reportFile.string().c_str());
+  }
+  return 0;
+}
+
+} // namespace mensura::cli

@@ -1,0 +1,132 @@
+#include "core/population/synthetic/SyntheticPopulation.h"
+
+#include "core/measure/Measurer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace mensura::synth {
+
+namespace {
+
+// Runs work(i) for i in [0, count) on `threads` threads; rethrows the first failure by index.
+void parallelFor(int count, int threads, const std::function<void(int)>& work) {
+  const int n = std::clamp(threads > 0 ? threads : int(std::thread::hardware_concurrency()), 1,
+                           std::max(count, 1));
+  std::vector<std::exception_ptr> errors(std::size_t(std::max(count, 0)));
+  std::atomic<int> next{0};
+  const auto loop = [&] {
+    for (int i = next++; i < count; i = next++) {
+      try {
+        work(i);
+      } catch (...) {
+        errors[std::size_t(i)] = std::current_exception();
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 1; t < n; ++t) pool.emplace_back(loop);
+    loop();
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+} // namespace
+
+int faceBudget(Resolution r) {
+  switch (r) {
+  case Resolution::Low: return 12000;
+  case Resolution::Medium: return 48000;
+  case Resolution::High: return 60000;
+  }
+  return 48000;
+}
+
+const char* toString(Resolution r) {
+  return r == Resolution::Low ? "low" : r == Resolution::High ? "high" : "medium";
+}
+
+Sex sexOf(SexMix mix, int i) {
+  if (mix == SexMix::Male) return Sex::Male;
+  if (mix == SexMix::Female) return Sex::Female;
+  return i % 2 == 0 ? Sex::Female : Sex::Male;
+}
+
+const char* syntheticGeneratorVersion() { return "synth-1"; }
+
+std::shared_ptr<const BodyTemplate> sharedBodyTemplate(Resolution r,
+                                                       const CancellationToken& cancel) {
+  static std::mutex mutex;
+  static std::map<Resolution, std::shared_ptr<const BodyTemplate>> cache;
+  const std::lock_guard lock(mutex);
+  auto& slot = cache[r];
+  if (!slot) slot = std::make_shared<const BodyTemplate>(buildBodyTemplate(faceBudget(r), cancel));
+  return slot;
+}
+
+TrainingSet generateSyntheticPopulation(const SyntheticOptions& options,
+                                        SyntheticReport* report) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::shared_ptr<const BodyTemplate> t = sharedBodyTemplate(options.resolution, options.cancel);
+  const BodyFitter fitter(*t);
+  const double secondsTemplate = seconds(start);
+
+  TrainingSet set;
+  set.name = "Mensura built-in population";
+  set.templateMesh = t->mesh;
+  set.measurementSet = t->measurementSet;
+  const int n = std::max(options.subjects, 0);
+  set.subjects.resize(std::size_t(n));
+  std::vector<FitReport> fits(static_cast<std::size_t>(n));
+  const SubjectSampler sampler(options.seed);
+  std::atomic<int> done{0};
+  std::mutex progressMutex;
+  const auto subjectStart = std::chrono::steady_clock::now();
+  parallelFor(n, options.threads, [&](int i) {
+    options.cancel.throwIfCancelled();
+    const Sex sex = sexOf(options.sex, i);
+    const SampledSubject s = sampler.subject(i, sex);
+    TrainingSubject& subject = set.subjects[std::size_t(i)];
+    char id[32];
+    std::snprintf(id, sizeof id, "synth-%05d", i);
+    subject.id = id;
+    subject.vertices = fitter.fit(s.targets, &fits[std::size_t(i)]);
+    subject.metadata["sex"] = makehuman::toString(sex);
+    subject.metadata["seed"] = std::to_string(options.seed);
+    const int finished = ++done;
+    if (options.progress) {
+      const std::lock_guard lock(progressMutex);
+      options.progress(finished, n);
+    }
+  });
+  options.cancel.throwIfCancelled();
+  if (report) {
+    report->secondsTemplate = secondsTemplate;
+    report->secondsSubjects = seconds(subjectStart);
+    report->sexes.clear();
+    const Measurer measurer(set.templateMesh.faces, set.measurementSet);
+    report->measurements.resize(n, Eigen::Index(set.measurementSet.measurements.size()));
+    for (int i = 0; i < n; ++i) {
+      report->sexes.push_back(sexOf(options.sex, i));
+      report->measurements.row(i) = measurer.measureAll(set.subjects[std::size_t(i)].vertices).transpose();
+      if (fits[std::size_t(i)].worstRelativeError > report->worstFitError) {
+        report->worstFitError = fits[std::size_t(i)].worstRelativeError;
+        report->worstFitMeasurement = fits[std::size_t(i)].worstMeasurement;
+      }
+    }
+  }
+  return set;
+}
+
+} // namespace mensura::synth
