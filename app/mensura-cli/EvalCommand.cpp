@@ -17,6 +17,7 @@
 #include "EvalPlots.h"
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -142,7 +143,8 @@ int runEval(int argc, char** argv) {
     if (!so.sex.empty() && so.sex != "male" && so.sex != "female")
       throw UsageError("--small-sex must be male or female");
     so.methods.clear();
-    for (const Method m : {Method::Full, Method::Sgplvm, Method::FeatureAnalysis})
+    for (const eval::Method m :
+         {eval::Method::Full, eval::Method::Sgplvm, eval::Method::FeatureAnalysis})
       if (std::find(options.methods.begin(), options.methods.end(), m) != options.methods.end())
         so.methods.push_back(m);
     if (so.methods.empty()) throw UsageError("--small-set needs full, sgplvm or fa in --methods");

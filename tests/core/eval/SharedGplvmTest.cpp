@@ -122,7 +122,9 @@ private slots:
   }
 
   void predictsTheOtherViewOfTheToyProblem() {
-    const Toy t = toy(16, 0.0, 10);
+    // 30 points: with 16 the optimiser tore the last point away from its neighbours in latent
+    // space (a gap the prediction fell into); the curve needs denser samples than that.
+    const Toy t = toy(30, 0.0, 10);
     SharedGplvmOptions options;
     options.latentDimensions = 2;
     options.trainingIterations = 400;
