@@ -8,4 +8,5 @@ target_sources(mensura_core PRIVATE
   synthetic/Profile.cpp synthetic/SdfPrimitives.cpp synthetic/BodyShape.cpp
   synthetic/ZeroLevelSetMesher.cpp synthetic/SurfaceRemesher.cpp synthetic/SegmentMap.cpp
   synthetic/BodyTemplate.cpp synthetic/TemplateLandmarks.cpp synthetic/BodyDeformer.cpp
-  synthetic/BodyFitter.cpp synthetic/SubjectSampler.cpp synthetic/SyntheticPopulation.cpp)
+  synthetic/BodyFitter.cpp synthetic/SubjectSampler.cpp synthetic/SyntheticPopulation.cpp
+  synthetic/MeshIntersections.cpp)

@@ -1,6 +1,7 @@
 #include "core/population/synthetic/BodyFitter.h"
 
 #include "core/mesh/MeshTopology.h"
+#include "core/population/synthetic/MeshIntersections.h"
 
 #include <Eigen/LU>
 
@@ -558,7 +559,44 @@ bool BodyFitter::separateLimbs(Parameters& p, const Vertices& v) const {
     p.legSpread += 0.5 * (g.clearance - legs) + 2.0;
     moved = true;
   }
-  return moved;
+  if (moved) return true;
+  // Close vertices miss surfaces that cross at a shallow angle (the armpit fold of a broad
+  // chest): look for triangles of an arm that cut the trunk, or of one leg that cut the other.
+  enum Kind : char { Other, Arm, Trunk, Leg };
+  const auto kindOf = [&](int face) {
+    const Segment s = Segment(t_.faceSegment[std::size_t(face)]);
+    switch (s) {
+    case Segment::UpperArmLeft: case Segment::ForearmLeft: case Segment::HandLeft:
+    case Segment::UpperArmRight: case Segment::ForearmRight: case Segment::HandRight:
+      return Arm;
+    case Segment::Torso: return Trunk;
+    case Segment::ThighLeft: case Segment::ThighRight: case Segment::LowerLegLeft:
+    case Segment::LowerLegRight: case Segment::FootLeft: case Segment::FootRight:
+      return Leg;
+    default: return Other;
+    }
+  };
+  const auto isLeft = [&](int face) {
+    const Segment s = Segment(t_.faceSegment[std::size_t(face)]);
+    return s == Segment::ThighLeft || s == Segment::LowerLegLeft || s == Segment::FootLeft;
+  };
+  const auto armPair = [&](int a, int b) {
+    const Kind ka = kindOf(a), kb = kindOf(b);
+    return (ka == Arm && (kb == Trunk || kb == Leg)) || (kb == Arm && (ka == Trunk || ka == Leg));
+  };
+  const auto legPair = [&](int a, int b) {
+    return kindOf(a) == Leg && kindOf(b) == Leg && isLeft(a) != isLeft(b);
+  };
+  bool armHit = false, legHit = false;
+  for (const auto& hit : intersectingTriangles(v, t_.mesh.faces, [&](int a, int b) {
+         return armPair(a, b) || legPair(a, b);
+       }, 4)) {
+    armHit = armHit || armPair(hit[0], hit[1]);
+    legHit = legHit || legPair(hit[0], hit[1]);
+  }
+  if (armHit) p.armAbduction += 3.0;
+  if (legHit) p.legSpread += 6.0;
+  return armHit || legHit;
 }
 
 Vertices BodyFitter::fit(const BodyTargets& targets, FitReport* report) const {
@@ -567,16 +605,19 @@ Vertices BodyFitter::fit(const BodyTargets& targets, FitReport* report) const {
   std::string worstName;
   double worst = 1.0;
   int iterations = 0;
-  // Fixed-point steps until the measurements match; the limbs are checked for clearance when
-  // the fit is close and every few steps, and if they had to move, the fit continues.
-  constexpr int maxSteps = 40;
-  for (int step = 0; step < maxSteps; ++step) {
+  // Fixed-point steps until the measurements match; then the body is checked for limbs too
+  // close or cutting into the trunk or each other, and if they had to move, the fit continues
+  // from there. The body returned is the one last checked.
+  for (int round = 0; round < 16; ++round) {
+    const int steps = round == 0 ? 40 : 6;
+    for (int step = 0; step < steps; ++step) {
+      v = deformer_.deform(pose(p));
+      ++iterations;
+      worst = correct(p, targets, v, worstName);
+      if (worst < 1e-3) break;
+    }
     v = deformer_.deform(pose(p));
-    ++iterations;
-    worst = correct(p, targets, v, worstName);
-    const bool close = worst < 1e-3;
-    if ((close || step % 6 == 5) && separateLimbs(p, v)) continue;
-    if (close) break;
+    if (!separateLimbs(p, v)) break;
   }
   if (report) {
     report->iterations = iterations;

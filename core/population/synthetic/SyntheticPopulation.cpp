@@ -92,6 +92,7 @@ TrainingSet generateSyntheticPopulation(const SyntheticOptions& options,
   const SubjectSampler sampler(options.seed);
   std::atomic<int> done{0};
   std::mutex progressMutex;
+  int reported = 0;
   const auto subjectStart = std::chrono::steady_clock::now();
   parallelFor(n, options.threads, [&](int i) {
     options.cancel.throwIfCancelled();
@@ -104,10 +105,12 @@ TrainingSet generateSyntheticPopulation(const SyntheticOptions& options,
     subject.vertices = fitter.fit(s.targets, &fits[std::size_t(i)]);
     subject.metadata["sex"] = makehuman::toString(sex);
     subject.metadata["seed"] = std::to_string(options.seed);
-    const int finished = ++done;
+    ++done;
     if (options.progress) {
+      // Under the lock, so calls never overlap and `done` never goes back.
       const std::lock_guard lock(progressMutex);
-      options.progress(finished, n);
+      const int finished = done.load();
+      if (finished > reported) options.progress(reported = finished, n);
     }
   });
   options.cancel.throwIfCancelled();

@@ -27,7 +27,8 @@ struct SyntheticOptions {
   SexMix sex = SexMix::Mixed; // mixed: even subjects women, odd men
   Resolution resolution = Resolution::Medium;
   int threads = 0;            // 0: one per core
-  LoadProgress progress;      // optional: subjects done of total
+  LoadProgress progress;      // optional: subjects done of total; called from the workers,
+                              // one call at a time, done increasing
   CancellationToken cancel;
 };
 

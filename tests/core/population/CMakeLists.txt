@@ -3,3 +3,5 @@ mensura_add_test(MakeHumanMacroWeightsTest SOURCES MakeHumanMacroWeightsTest.cpp
 mensura_add_test(MakeHumanAdultSamplerTest SOURCES MakeHumanAdultSamplerTest.cpp)
 mensura_add_test(MakeHumanHm08Test SOURCES MakeHumanHm08Test.cpp TIMEOUT 600)
 mensura_add_test(MakeHumanImporterTest SOURCES MakeHumanImporterTest.cpp TIMEOUT 900)
+mensura_add_test(SynthAnsurStatisticsTest SOURCES SynthAnsurStatisticsTest.cpp)
+mensura_add_test(SynthPopulationTest SOURCES SynthPopulationTest.cpp TIMEOUT 600)

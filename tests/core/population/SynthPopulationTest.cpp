@@ -1,0 +1,221 @@
+// The built-in population: deterministic, one topology, closed manifold single-component
+// bodies without self-intersections (armpits, between the thighs) up to +-3 SD, and its
+// measured statistics against ANSUR II per sex (500 subjects each).
+#include "core/population/synthetic/SyntheticPopulation.h"
+
+#include "core/measure/Measurer.h"
+#include "core/mesh/MeshTopology.h"
+#include "core/mesh/MeshValidation.h"
+#include "core/population/synthetic/MeshIntersections.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace mensura;
+using namespace mensura::synth;
+
+namespace {
+
+// Resolution of the tests: the low one (12k triangles) keeps them fast; the fitter and the
+// sampler are the same at every resolution.
+constexpr Resolution testResolution = Resolution::Low;
+
+int componentCount(const TriangleMesh& mesh) {
+  const MeshTopology topology(mesh.faces, mesh.vertexCount());
+  std::vector<int> label(std::size_t(mesh.vertexCount()), -1);
+  int count = 0;
+  for (int start = 0; start < mesh.vertexCount(); ++start) {
+    if (label[std::size_t(start)] >= 0) continue;
+    std::vector<int> stack{start};
+    label[std::size_t(start)] = count;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int u : topology.neighbours(v))
+        if (label[std::size_t(u)] < 0) {
+          label[std::size_t(u)] = count;
+          stack.push_back(u);
+        }
+    }
+    ++count;
+  }
+  return count;
+}
+
+std::vector<std::array<int, 2>> selfIntersections(const Vertices& v, const Faces& f) {
+  return intersectingTriangles(v, f);
+}
+
+// The extremes the fitter must handle: every standard score at +-3 for lengths and girths,
+// in the combinations that bring limbs together (short and heavy) or thin them (tall and
+// slender), plus the all-large and all-small bodies.
+std::vector<std::pair<std::string, Eigen::VectorXd>> extremeScores() {
+  const auto& columns = ansurStatisticsColumns();
+  const auto isGirth = [](const std::string& c) {
+    return c.find("circumference") != std::string::npos || c.find("breadth") != std::string::npos ||
+           c.find("depth") != std::string::npos;
+  };
+  std::vector<std::pair<std::string, Eigen::VectorXd>> out;
+  for (const auto& [name, length, girth] :
+       {std::tuple{"short and heavy", -3.0, 3.0}, std::tuple{"tall and slender", 3.0, -3.0},
+        std::tuple{"large", 3.0, 3.0}, std::tuple{"small", -3.0, -3.0}}) {
+    Eigen::VectorXd z(Eigen::Index(columns.size()));
+    for (std::size_t c = 0; c < columns.size(); ++c) z[Eigen::Index(c)] = isGirth(columns[c]) ? girth : length;
+    out.emplace_back(name, z);
+  }
+  return out;
+}
+
+// faceSegment: in, per face its segment, to name where the intersections are
+void requireSoundBody(const Vertices& v, const Faces& f, const std::vector<int>& faceSegment,
+                      const std::string& what) {
+  QVERIFY2(v.allFinite(), what.c_str());
+  const auto hits = selfIntersections(v, f);
+  std::string where;
+  for (const auto& h : hits) {
+    char at[160];
+    std::snprintf(at, sizeof at, " %s/%s at y %.0f mm;",
+                  std::string(segmentNames[std::size_t(faceSegment[std::size_t(h[0])])]).c_str(),
+                  std::string(segmentNames[std::size_t(faceSegment[std::size_t(h[1])])]).c_str(),
+                  v(f(h[0], 0), 1));
+    where += at;
+  }
+  QVERIFY2(hits.empty(), (what + ": intersecting triangles at" + where).c_str());
+}
+
+} // namespace
+
+class SynthPopulationTest : public QObject {
+  Q_OBJECT
+private slots:
+  void templateIsAClosedManifoldSphere() {
+    const auto t = sharedBodyTemplate(testResolution);
+    QCOMPARE(t->mesh.faceCount(), faceBudget(testResolution));
+    const MeshValidation check = validateMesh(t->mesh.vertices, t->mesh.faces);
+    QVERIFY(check.closed());
+    QVERIFY(check.consistentlyOriented());
+    QCOMPARE(check.unusedVertices, 0);
+    QCOMPARE(componentCount(t->mesh), 1);
+    const MeshTopology topology(t->mesh.faces, t->mesh.vertexCount());
+    QCOMPARE(t->mesh.vertexCount() - topology.edgeCount() + t->mesh.faceCount(), 2); // genus 0
+    requireSoundBody(t->mesh.vertices, t->mesh.faces, t->faceSegment, "template");
+  }
+
+  void theCheckerFindsIntersections() {
+    // The checker must be able to fail: push the template's left arm into its torso.
+    const auto t = sharedBodyTemplate(testResolution);
+    Vertices v = t->mesh.vertices;
+    const double shoulder = t->landmarkPosition("acromion_left").x();
+    for (int i = 0; i < v.rows(); ++i)
+      if (v(i, 0) > shoulder - 20 && v(i, 1) < t->landmarkPosition("acromion_left").y() - 80)
+        v(i, 0) -= 90.0;
+    QVERIFY(!selfIntersections(v, t->mesh.faces).empty());
+  }
+
+  void deterministicWithOneTopology() {
+    SyntheticOptions options;
+    options.subjects = 4;
+    options.seed = 7;
+    options.resolution = testResolution;
+    options.threads = 1;
+    const TrainingSet a = generateSyntheticPopulation(options);
+    options.threads = 2;
+    const TrainingSet b = generateSyntheticPopulation(options);
+    options.seed = 8;
+    const TrainingSet c = generateSyntheticPopulation(options);
+    QCOMPARE(a.subjects.size(), std::size_t(4));
+    QVERIFY(a.templateMesh.faces == b.templateMesh.faces);
+    for (std::size_t i = 0; i < a.subjects.size(); ++i) {
+      QCOMPARE(a.subjects[i].id, b.subjects[i].id);
+      QVERIFY(a.subjects[i].vertices == b.subjects[i].vertices); // bit for bit
+      QCOMPARE(a.subjects[i].vertices.rows(), Eigen::Index(a.templateMesh.vertexCount()));
+      QVERIFY((a.subjects[i].vertices - c.subjects[i].vertices).cwiseAbs().maxCoeff() > 1.0);
+      QCOMPARE(a.subjects[i].metadata.at("sex"), std::string(i % 2 ? "male" : "female"));
+    }
+    // Subject i does not depend on how many are drawn.
+    options.seed = 7;
+    options.subjects = 2;
+    const TrainingSet d = generateSyntheticPopulation(options);
+    QVERIFY(d.subjects[1].vertices == a.subjects[1].vertices);
+  }
+
+  void sampledSubjectsAreSound() {
+    SyntheticOptions options;
+    options.subjects = 12;
+    options.seed = 3;
+    options.resolution = testResolution;
+    const TrainingSet set = generateSyntheticPopulation(options);
+    const auto t = sharedBodyTemplate(testResolution);
+    for (const TrainingSubject& s : set.subjects)
+      requireSoundBody(s.vertices, set.templateMesh.faces, t->faceSegment, s.id);
+  }
+
+  void extremesWithinThreeSdAreSound() {
+    const auto t = sharedBodyTemplate(testResolution);
+    const BodyFitter fitter(*t);
+    const Measurer measurer(t->mesh.faces, t->measurementSet);
+    for (Sex sex : {Sex::Female, Sex::Male})
+      for (const auto& [name, scores] : extremeScores()) {
+        const std::string what = std::string(makehuman::toString(sex)) + ", " + name;
+        FitReport report;
+        const BodyTargets targets = SubjectSampler::targetsFor(sex, scores);
+        const Vertices v = fitter.fit(targets, &report);
+        requireSoundBody(v, t->mesh.faces, t->faceSegment, what);
+        // And it is the body asked for: stature within 1%.
+        const double stature = measurer.measure(t->measurementSet.indexOf("stature"), v);
+        QVERIFY2(std::abs(stature / targets.values.at("stature") - 1.0) < 0.01, what.c_str());
+      }
+  }
+
+  void matchesAnsurPerSex_data() {
+    QTest::addColumn<int>("sex");
+    QTest::newRow("female") << int(Sex::Female);
+    QTest::newRow("male") << int(Sex::Male);
+  }
+  void matchesAnsurPerSex() {
+#if defined(__SANITIZE_ADDRESS__)
+    QSKIP("500 subjects per sex take too long under AddressSanitizer; the Release run checks it");
+#endif
+    QFETCH(int, sex);
+    SyntheticOptions options;
+    options.subjects = 500;
+    options.seed = 11;
+    options.sex = Sex(sex) == Sex::Male ? SexMix::Male : SexMix::Female;
+    options.resolution = testResolution;
+    SyntheticReport report;
+    const TrainingSet set = generateSyntheticPopulation(options, &report);
+    const AnsurStatistics& ansur = embeddedAnsurStatistics(Sex(sex));
+    const struct {
+      const char *measurement, *column;
+    } checks[] = {{"stature", "stature"},
+                  {"crotch_height", "crotchheight"},
+                  {"chest_circumference", "chestcircumference"},
+                  {"waist_circumference", "waistcircumference"},
+                  {"buttock_circumference", "buttockcircumference"},
+                  {"neck_circumference", "neckcircumference"},
+                  {"thigh_circumference", "thighcircumference"},
+                  {"calf_circumference", "calfcircumference"},
+                  {"biceps_circumference", "bicepscircumferenceflexed"},
+                  {"biacromial_breadth", "biacromialbreadth"}};
+    for (const auto& c : checks) {
+      const Eigen::VectorXd x = report.measurements.col(set.measurementSet.indexOf(c.measurement));
+      QVERIFY2(x.allFinite(), c.measurement);
+      const double mean = x.mean();
+      const double sd = std::sqrt((x.array() - mean).square().sum() / double(x.size() - 1));
+      const double am = ansur.mean[ansur.column(c.column)], as = ansur.sd[ansur.column(c.column)];
+      const QString line = QString("%1: mean %2 vs ANSUR %3, SD %4 vs %5")
+                               .arg(c.measurement)
+                               .arg(mean, 0, 'f', 1)
+                               .arg(am, 0, 'f', 1)
+                               .arg(sd, 0, 'f', 1)
+                               .arg(as, 0, 'f', 1);
+      qInfo().noquote() << line;
+      QVERIFY2(std::abs(mean / am - 1.0) <= 0.02, qPrintable(line));
+      QVERIFY2(std::abs(sd / as - 1.0) <= 0.20, qPrintable(line));
+    }
+  }
+};
+
+QTEST_GUILESS_MAIN(SynthPopulationTest)
+#include "SynthPopulationTest.moc"
