@@ -12,6 +12,7 @@ add_library(mensura_ui STATIC
   ModelLoader.cpp
   ParametersPanel.cpp
   PredictionWorker.cpp
+  RecoveryFile.cpp
   Report.cpp
   SurfaceFormat.cpp
   Viewport.cpp

@@ -11,6 +11,7 @@
 #include "ui/LatencyProbe.h"
 #include "ui/MeasurementPanel.h"
 #include "ui/ParametersPanel.h"
+#include "ui/RecoveryFile.h"
 #include "ui/Report.h"
 #include "ui/Viewport.h"
 
@@ -383,6 +384,31 @@ void MainWindow::restoreSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  // Unsaved work (edits since the last save or open): ask, as the recovery file goes now.
+  if (interactive_ && recovery_ && !session_.undoStack()->isClean() &&
+      !session_.design().targets.empty()) {
+    const auto answer = QMessageBox::question(
+        this, tr("Save the design?"), tr("The design has changes that are not saved."),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save) {
+      const QString f = !designFile_.isEmpty()
+                            ? designFile_
+                            : QFileDialog::getSaveFileName(this, tr("Save the design"),
+                                                           "design.mensura-design.json",
+                                                           tr("Designs (*.json)"));
+      if (f.isEmpty() || !saveDesign(f)) {
+        event->ignore();
+        return;
+      }
+    }
+  }
+  // A clean exit: nothing to recover next time.
+  autosave_.reset();
+  if (recovery_) recovery_->discard();
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());
@@ -447,6 +473,9 @@ void MainWindow::start(const StartupOptions& options) {
   if (!options.screenshot.isEmpty() || !options.windowScreenshot.isEmpty() || options.quit ||
       options.latencyRuns > 0)
     setInteractive(false);
+  if (interactive_)
+    enableRecovery(options.recoveryFolder.isEmpty() ? RecoveryFile::defaultFolder()
+                                                    : options.recoveryFolder);
   if (!options.model.isEmpty())
     openModelSource({ModelSource::Kind::ModelFile, options.model});
   else if (!options.set.isEmpty())
@@ -469,6 +498,7 @@ void MainWindow::onModelLoaded(std::shared_ptr<const LoadedModel> model, bool fr
                                  : tr("Opened %1").arg(model->source));
   emit modelReady();
   if (startupPending_) afterStartupModel();
+  maybeOfferRestore();
 }
 
 void MainWindow::onModelFailed(const QString& message) {
@@ -652,7 +682,7 @@ bool MainWindow::openDesign(const QString& file) {
   try {
     const Design design = readDesignFile(file.toStdString());
     const QStringList unknown = session_.applyDesign(design);
-    designFile_ = file;
+    setDesignFile(file);
     addRecent("design", file);
     updateTitle();
     if (!unknown.isEmpty())
@@ -669,7 +699,7 @@ bool MainWindow::openDesign(const QString& file) {
 bool MainWindow::saveDesign(const QString& file) {
   try {
     writeDesignFile(file.toStdString(), session_.design());
-    designFile_ = file;
+    setDesignFile(file);
     addRecent("design", file);
     session_.undoStack()->setClean();
     updateTitle();
@@ -811,6 +841,53 @@ void MainWindow::pinReference() {
   referenceName_ = tr("the pinned body");
   setColourMap(ColourMap::DistanceToReference);
   statusText_->setText(tr("The current body is the reference now"));
+}
+
+void MainWindow::setDesignFile(const QString& file) {
+  designFile_ = file;
+  if (autosave_) autosave_->setDesignFile(file);
+}
+
+void MainWindow::enableRecovery(const QString& folder) {
+  if (recovery_) return;
+  recovery_ = std::make_unique<RecoveryFile>(folder);
+  if (!recovery_->isActive()) {
+    statusText_->setText(tr("Autosave is off: no recovery file could be made in %1").arg(folder));
+    return;
+  }
+  restorePending_ = recovery_->leftOver().has_value();
+  maybeOfferRestore();
+}
+
+// The left-over design is offered before the autosave starts, so that nothing this session
+// saves can replace it before the user has answered.
+void MainWindow::maybeOfferRestore() {
+  if (!recovery_ || !recovery_->isActive() || autosave_ || !session_.hasModel()) return;
+  if (restorePending_) {
+    restorePending_ = false;
+    const Recovery left = *recovery_->leftOver();
+    if (offerRestore(this, session_, *recovery_, left)) {
+      setDesignFile(left.designFile);
+      updateTitle();
+      statusText_->setText(tr("Restored the design of the last session"));
+    }
+  }
+  autosave_ = std::make_unique<Autosave>(session_, *recovery_);
+  autosave_->setDesignFile(designFile_);
+  const auto failed = [this](const QString& message) {
+    // Once as a dialog; a drag would otherwise raise one every half second.
+    const bool first = !autosaveFailed_;
+    autosaveFailed_ = true;
+    if (first) reportError(tr("Autosave failed"), message);
+    statusText_->setText(tr("Autosave failed: %1").arg(message));
+  };
+  connect(autosave_.get(), &Autosave::failed, this, failed);
+  // Work done before the autosave started (a restore, a design opened at start) is saved too.
+  try {
+    if (!session_.design().targets.empty()) recovery_->save(session_.design(), designFile_);
+  } catch (const std::exception& e) {
+    failed(QString::fromStdString(e.what()));
+  }
 }
 
 void MainWindow::runLatencyProbe() {

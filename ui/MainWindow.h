@@ -11,6 +11,7 @@
 
 #include <QMainWindow>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -23,8 +24,10 @@ class QProgressBar;
 
 namespace mensura::ui {
 
+class Autosave;
 class ErrorTable;
 class MeasurementPanel;
+class RecoveryFile;
 class ParametersPanel;
 class Viewport;
 
@@ -44,6 +47,7 @@ struct StartupOptions {
   std::optional<render::LengthUnit> unit;
   bool noCache = false;
   int latencyRuns = 0; // > 0: measure slider-to-frame latency this often, print, exit
+  QString recoveryFolder; // "" = RecoveryFile::defaultFolder() (interactive starts only)
 };
 
 // Slider-to-frame latencies in ms, one entry per request that reached the frame.
@@ -86,6 +90,13 @@ public:
   void setOverlaysVisible(bool visible);
   bool hasReference() const { return reference_.has_value(); }
 
+  // No lost work (ui/RecoveryFile.h): takes a recovery slot in `folder`, offers to restore what
+  // a session that did not exit cleanly left there (at once, or once a model is loaded), then
+  // autosaves the design after every change. A clean close removes the file. start() calls it
+  // for interactive starts; automation (screenshots, latency runs) neither offers nor saves.
+  void enableRecovery(const QString& folder);
+  const RecoveryFile* recoveryFile() const { return recovery_.get(); }
+
   // Errors go to dialogs (true, the default) or to stderr (automation).
   void setInteractive(bool interactive) { interactive_ = interactive; }
   const LatencyLog& latency() const { return latency_; }
@@ -118,6 +129,8 @@ private:
   void afterStartupModel();
   void maybeFinishAutomation();
   void runLatencyProbe();
+  void maybeOfferRestore();
+  void setDesignFile(const QString& file);
 
   DesignSession session_;
   ModelLoader loader_;
@@ -153,6 +166,11 @@ private:
   bool finalPending_ = false;
   LatencyLog latency_;
   int latencyRunsLeft_ = 0;
+
+  std::unique_ptr<RecoveryFile> recovery_;
+  std::unique_ptr<Autosave> autosave_; // made once a left-over design has been offered
+  bool restorePending_ = false;
+  bool autosaveFailed_ = false;
 };
 
 } // namespace mensura::ui

@@ -4,3 +4,4 @@ mensura_add_test(PredictionWorkerTest SOURCES PredictionWorkerTest.cpp TestPopul
 mensura_add_test(DesignTest SOURCES DesignTest.cpp LIBRARIES mensura_ui)
 mensura_add_test(DesignSessionTest SOURCES DesignSessionTest.cpp TestPopulation.h LIBRARIES mensura_ui)
 mensura_add_test(MainWindowTest SOURCES MainWindowTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI TIMEOUT 300)
+mensura_add_test(RecoveryFileTest SOURCES RecoveryFileTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)

@@ -8,6 +8,7 @@
 #include "core/io/TrainingSetFile.h"
 #include "ui/ErrorTable.h"
 #include "ui/MeasurementPanel.h"
+#include "ui/RecoveryFile.h"
 #include "ui/SurfaceFormat.h"
 #include "ui/Viewport.h"
 
@@ -316,6 +317,56 @@ private slots:
     // And a folder that is not a training set at all.
     const QString text2 = dialogTextOf([&] { window_->openModelSource({ModelSource::Kind::TrainingSet, dir_.path()}); });
     QVERIFY2(text2.contains("manifest.json"), qPrintable(text2));
+  }
+
+  // After a kill -9 the recovery file is still there: a new window offers it, restores it on
+  // Restore, autosaves the following edits and removes the file on a clean close.
+  void aLeftOverDesignIsOfferedAndRestored() {
+    QTemporaryDir folder;
+    QString leftPath;
+    {
+      RecoveryFile crashed(folder.path());
+      Design d = session().design();
+      d.targets = {{"stature", 1800.0}, {"waist_circumference", 880.0}};
+      crashed.save(d, dir_.filePath("lost.mensura-design.json"));
+      leftPath = crashed.path();
+    } // no discard(): as after a kill -9
+    MainWindow second;
+    second.resize(900, 600);
+    second.show();
+    second.session().setModel(loaded());
+    bool offered = false;
+    QTimer answer;
+    answer.setInterval(20);
+    connect(&answer, &QTimer::timeout, this, [&] {
+      for (QWidget* w : QApplication::topLevelWidgets())
+        if (auto* box = qobject_cast<QMessageBox*>(w);
+            box && box->isVisible() && box->objectName() == "recoveryOffer") {
+          offered = true;
+          for (QAbstractButton* b : box->buttons())
+            if (b->text() == "Restore") b->click();
+        }
+    });
+    answer.start();
+    second.enableRecovery(folder.path());
+    answer.stop();
+    QVERIFY(offered);
+    QCOMPARE(second.recoveryFile()->path(), leftPath); // the dead session's slot
+    QCOMPARE(second.session().targets()[std::size_t(stature_)], std::optional<double>(1800.0));
+    QCOMPARE(second.session().targets()[std::size_t(waist_)], std::optional<double>(880.0));
+    QVERIFY(second.windowTitle().contains("lost.mensura-design.json"));
+    QTRY_VERIFY_WITH_TIMEOUT(second.session().isFinal(), 20000);
+    QVERIFY(std::abs(loaded().measurer->measure(stature_, second.session().result()->result.vertices) -
+                     1800.0) < 1.0);
+
+    second.session().setTarget(waist_, 900.0);
+    QTRY_COMPARE_WITH_TIMEOUT(
+        RecoveryFile::read(leftPath).design.targets.at("waist_circumference"), 900.0,
+        4 * Autosave::delayMs);
+    second.setInteractive(false); // no "save the design?" question
+    second.close();
+    QVERIFY(!QFile::exists(leftPath));
+    QTRY_VERIFY_WITH_TIMEOUT(second.session().worker().idle(), 20000);
   }
 
   void aGoodTrainingSetOpensWithProgressAndIsCached() {
