@@ -16,8 +16,8 @@ render::Chart errorPerMeasurement(const EvaluationResult& r, const ProtocolRun& 
   render::Chart chart;
   chart.title = "Mean absolute error per measurement, " + protocolLabel(run.protocol) + " (" +
                 r.setName + ")";
-  chart.yLabel = "mean |error| (mm), log scale";
-  chart.logY = true;
+  // Linear: VTK's bar plots ignore a logarithmic axis (the bars still start at 0).
+  chart.yLabel = "mean |error| (mm)";
   std::vector<MethodSummary> summaries;
   for (std::size_t j = 0; j < r.methods.size(); ++j)
     summaries.push_back(summarise(run, j));
@@ -87,8 +87,8 @@ std::vector<PlotFile> writeEvaluationPlots(const EvaluationResult& r, const Smal
       rows.push_back(std::move(row));
     }
     const auto strip = dir / "small-training-set.png";
-    render::writePng(render::renderPictureStrip(rows, small->faces, small->up, small->front, 220,
-                                                440),
+    render::writePng(render::renderPictureStrip(rows, small->faces, small->up, small->front, 180,
+                                                290),
                      strip);
     files.push_back({"Small training set (Fig. 8): ground truth, then each method, per atypical "
                      "subject",

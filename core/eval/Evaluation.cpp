@@ -133,6 +133,7 @@ EvaluationResult runEvaluation(const TrainingSet& set, const EvaluationOptions& 
   result.trainingSubjects = int(split.training.size());
   result.heldOutSubjects = int(split.holdout.size());
   result.pcaComponents = model->componentCount();
+  result.checkedComponents = suite.shapeSpaceCheck().checkedComponents();
   if (sgplvm) {
     result.sgplvmLatentDimensions = sgplvm->gplvm().latentDimensions();
     result.sgplvmComponents = sgplvm->keptComponents();

@@ -36,6 +36,7 @@ struct EvaluationResult {
   int trainingSubjects = 0;
   int heldOutSubjects = 0;
   int pcaComponents = 0;
+  int checkedComponents = 0;      // leading PCA components of the past-l test (ShapeSpaceCheck)
   int sgplvmLatentDimensions = 0; // 0 without sgplvm
   int sgplvmComponents = 0;       // PCA components in its weight view
   std::uint64_t seed = 0;

@@ -118,8 +118,9 @@ std::string evaluationMarkdown(const EvaluationResult& r, const SmallSetResult* 
   out << "\n## Mean error in mm over all measurements (layout of Table 2)\n\n";
   protocolTable(out, r, [](const MethodSummary& s) { return number(s.meanError); });
   out << "## Share of bodies outside the shape space\n\n"
-         "Projection past l standard deviations on some PCA component, or Laplacian energy above "
-         "1.2 times the roughest training mesh; in brackets: past l / too rough.\n\n";
+         "Projection past l standard deviations on one of the leading "
+      << r.checkedComponents << " PCA components (99.9% of the shape variance), or Laplacian "
+         "energy above 1.2 times the roughest training mesh; in brackets: past l / too rough.\n\n";
   protocolTable(out, r, [](const MethodSummary& s) {
     return percent(s.outsideShare) + " (" + percent(s.pastLShare) + " / " +
            percent(s.tooRoughShare) + ")";

@@ -42,6 +42,7 @@ public:
   const Model& model() const { return *model_; }
   const Measurer& measurer() const { return measurer_; }
   const std::vector<Method>& methods() const { return methods_; }
+  const ShapeSpaceCheck& shapeSpaceCheck() const { return check_; }
 
   // targets: in, per measurement (nullopt = not given; the methods infer it);
   // parameters: in, for fa / pca / full (l, lambda, s); its method is ignored;

@@ -1,24 +1,12 @@
 #include "core/eval/SgplvmBodyPredictor.h"
 
+#include "core/eval/ShapeSpaceCheck.h"
 #include "core/model/ShapeSpace.h"
 
 #include <stdexcept>
 
 namespace mensura::eval {
 namespace {
-
-int componentsFor(const Eigen::VectorXd& sd, double share) {
-  if (!(share > 0.0 && share <= 1.0))
-    throw std::invalid_argument("SgplvmBodyPredictor: the variance share must be in (0, 1]");
-  const Eigen::VectorXd variance = sd.array().square();
-  const double total = variance.sum();
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < variance.size(); ++i) {
-    sum += variance(i);
-    if (sum >= share * total * (1.0 - 1e-12)) return int(i + 1);
-  }
-  return int(variance.size());
-}
 
 std::vector<GplvmView> viewsOf(const Model& model, const Eigen::MatrixXd& weights, int kept) {
   if (weights.rows() != model.trainingMeasurements.rows() ||
@@ -34,7 +22,7 @@ std::vector<GplvmView> viewsOf(const Model& model, const Eigen::MatrixXd& weight
 SgplvmBodyPredictor::SgplvmBodyPredictor(std::shared_ptr<const Model> model,
                                          const Eigen::MatrixXd& trainingWeights,
                                          const SharedGplvmOptions& options, double varianceShare)
-    : model_(std::move(model)), kept_(componentsFor(model_->shapeSpace.sd, varianceShare)),
+    : model_(std::move(model)), kept_(componentsCarrying(model_->shapeSpace.sd, varianceShare)),
       gplvm_(viewsOf(*model_, trainingWeights, kept_), options) {}
 
 Eigen::VectorXd SgplvmBodyPredictor::weights(const Targets& targets) const {

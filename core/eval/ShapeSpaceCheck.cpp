@@ -7,15 +7,33 @@
 
 namespace mensura::eval {
 
-ShapeSpaceCheck::ShapeSpaceCheck(const Model& model, double roughnessFactor)
+int componentsCarrying(const Eigen::VectorXd& sd, double share) {
+  if (!(share > 0.0 && share <= 1.0))
+    throw std::invalid_argument("componentsCarrying: the variance share must be in (0, 1]");
+  const Eigen::VectorXd variance = sd.array().square();
+  const double total = variance.sum();
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < variance.size(); ++i) {
+    sum += variance(i);
+    if (sum >= share * total * (1.0 - 1e-12)) return int(i + 1);
+  }
+  return int(variance.size());
+}
+
+ShapeSpaceCheck::ShapeSpaceCheck(const Model& model, double roughnessFactor, double varianceShare)
     : model_(model), topology_(model.faces, model.vertexCount()),
-      roughnessLimit_(roughnessFactor * model.maxTrainingRoughness) {}
+      roughnessLimit_(roughnessFactor * model.maxTrainingRoughness),
+      checked_(componentsCarrying(model.shapeSpace.sd, varianceShare)) {
+  if (!(roughnessFactor > 0.0))
+    throw std::invalid_argument("ShapeSpaceCheck: the roughness factor must be positive");
+}
 
 ShapeSpaceVerdict ShapeSpaceCheck::check(const Vertices& vertices, double l) const {
   if (!(l > 0.0)) throw std::invalid_argument("ShapeSpaceCheck: l must be positive");
   ShapeSpaceVerdict v;
-  const Eigen::VectorXd z =
-      weightsOfShape(model_.shapeSpace, vertices).cwiseQuotient(model_.shapeSpace.sd);
+  const Eigen::VectorXd z = weightsOfShape(model_.shapeSpace, vertices)
+                                .head(checked_)
+                                .cwiseQuotient(model_.shapeSpace.sd.head(checked_));
   v.largestWeight = z.size() > 0 ? z.cwiseAbs().maxCoeff() : 0.0;
   v.roughness = laplacianEnergy(topology_, vertices);
   // The clamp puts weights at exactly l; rounding in the projection must not count as past it.

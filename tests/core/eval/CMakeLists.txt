@@ -1,1 +1,3 @@
 mensura_add_test(SharedGplvmTest SOURCES SharedGplvmTest.cpp)
+mensura_add_test(MeasurementGaussianTest SOURCES MeasurementGaussianTest.cpp)
+mensura_add_test(ShapeSpaceCheckTest SOURCES ShapeSpaceCheckTest.cpp)
