@@ -1,18 +1,40 @@
 #include "ui/BuiltInPopulation.h"
 
-#include <stdexcept>
+#include "core/population/synthetic/SyntheticPopulation.h"
 
 namespace mensura::ui {
 
-// Until the in-memory generator of core/population lands, the designer opens sets and models
-// given on the command line or with File > Open.
-TrainingSet builtInPopulation(const LoadProgress&, const CancellationToken&) {
-  throw std::runtime_error("the built-in population is not available in this build: open a "
-                           "training set (File > Open training set) or a model");
+namespace {
+
+// The built-in set: 100 women and 100 men at medium resolution (24k vertices), seed 1. Large
+// enough for many PCA modes, small enough to generate and train within a couple of minutes on
+// two cores the first time (the model is cached after that).
+synth::SyntheticOptions builtInOptions() {
+  synth::SyntheticOptions options;
+  options.subjects = 200;
+  options.seed = 1;
+  options.sex = synth::SexMix::Mixed;
+  options.resolution = synth::Resolution::Medium;
+  return options;
+}
+
+} // namespace
+
+TrainingSet builtInPopulation(const LoadProgress& progress, const CancellationToken& cancel) {
+  synth::SyntheticOptions options = builtInOptions();
+  options.progress = progress;
+  options.cancel = cancel;
+  return synth::generateSyntheticPopulation(options);
 }
 
 QString builtInPopulationKey() {
-  return QStringLiteral("unavailable");
+  const synth::SyntheticOptions o = builtInOptions();
+  return QStringLiteral("%1|subjects=%2|seed=%3|sex=%4|resolution=%5")
+      .arg(QString::fromLatin1(synth::syntheticGeneratorVersion()))
+      .arg(o.subjects)
+      .arg(qulonglong(o.seed))
+      .arg(int(o.sex))
+      .arg(QString::fromLatin1(synth::toString(o.resolution)));
 }
 
 } // namespace mensura::ui
