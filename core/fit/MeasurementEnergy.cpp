@@ -92,6 +92,15 @@ double MeasurementEnergy::value(const Vertices& positions, Vertices& gradient) c
   return e;
 }
 
+double MeasurementEnergy::negligibleValue(double relativeLengthError) const {
+  double e = 0.0;
+  for (const Term& t : terms_) {
+    const double r = 2.0 * relativeLengthError * t.targetSquared;
+    e += r * r;
+  }
+  return e;
+}
+
 void MeasurementEnergy::residuals(const Vertices& positions, std::vector<Residual>& out) const {
   out.resize(terms_.size());
   for (std::size_t i = 0; i < terms_.size(); ++i)

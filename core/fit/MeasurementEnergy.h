@@ -54,6 +54,11 @@ public:
   double value(const Vertices& positions) const;
   double value(const Vertices& positions, Vertices& gradient) const;
 
+  // The energy at which every segment is off its target length by the relative error
+  // `relativeLengthError` (r_e = 2 eps l_t(e)^2): sum of (2 eps l_t(e)^2)^2. Below it the
+  // targets are met to that precision and E_m is rounding noise, not information.
+  double negligibleValue(double relativeLengthError) const;
+
   // Per term, for Gauss-Newton: the residual r_e = |d_e|^2 - l_t(e)^2 (or along the axis) and
   // its gradient with respect to d_e, so that dr_e/dP[vertex[k]] = weight[k] * dr/dd.
   struct Residual {

@@ -10,7 +10,8 @@
 namespace mensura {
 
 Termination::Termination(const TerminationCriteria& criteria, double initialEnergy)
-    : criteria_(criteria), previous_(initialEnergy), zero_(!(initialEnergy > 0.0)) {
+    : criteria_(criteria), previous_(initialEnergy),
+      zero_(!(initialEnergy > criteria.negligibleEnergy)) {
   if (initialEnergy > 0.0 && std::isfinite(initialEnergy)) scale_ = 1.0 / initialEnergy;
 }
 
@@ -21,7 +22,8 @@ bool Termination::stopAtStart(double gradientNorm) const {
 
 bool Termination::stop(int iteration, double energy, double gradientNorm) {
   const double change = std::abs(previous_ - energy);
-  const bool flat = !(energy > 0.0) || change <= criteria_.relativeEnergyTolerance * previous_;
+  const bool flat = !(energy > criteria_.negligibleEnergy) ||
+                    change <= criteria_.relativeEnergyTolerance * previous_;
   previous_ = energy;
   return flat || gradientNorm * scale_ < criteria_.gradientTolerance ||
          iteration >= criteria_.maxIterations;

@@ -17,6 +17,11 @@ struct TerminationCriteria {
   int maxIterations = 100;
   double gradientTolerance = 1e-8;                      // on the scaled gradient
   double relativeEnergyTolerance = 1e8 * std::numeric_limits<double>::epsilon();
+  // Absolute: stop once the energy is at or below this (0: never). An energy that already
+  // meets its targets to rounding level must stop, or the relative-change test grinds on the
+  // noise of E (seen: 100 Gauss-Newton iterations at E = 1e-21 mm^4); the predictor sets it
+  // from MeasurementEnergy::negligibleValue.
+  double negligibleEnergy = 0.0;
 };
 
 // Applies the criteria one iteration at a time.
@@ -27,7 +32,7 @@ public:
   // (both unscaled): true when the optimisation should stop.
   bool stop(int iteration, double energy, double gradientNorm);
   // Before the first iteration: true when the start already satisfies the gradient test or the
-  // energy is zero.
+  // energy is zero or negligible.
   bool stopAtStart(double gradientNorm) const;
   double scale() const { return scale_; } // 1 / E(x0), or 1 when E(x0) = 0
 

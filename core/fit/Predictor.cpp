@@ -135,8 +135,10 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
       cancel.throwIfCancelled();
       const MeasurementEnergy energy = linearise(current);
       const ShapeSpaceFit stage(space, energy);
+      TerminationCriteria stop = criteria;
+      stop.negligibleEnergy = energy.negligibleValue(parameters.relativeEnergyTolerance);
       const MinimiserReport done = stage.minimise(
-          z, criteria, [&](int iteration, const Eigen::VectorXd& at, double e) {
+          z, stop, [&](int iteration, const Eigen::VectorXd& at, double e) {
             cancel.throwIfCancelled();
             if (progress && parameters.stage1MeshInterval > 0 &&
                 iteration % parameters.stage1MeshInterval == 0)
@@ -182,9 +184,12 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
         shape = std::move(v);
         report(Stage::Stage2, r, iteration, e, shape, false);
       };
+      TerminationCriteria stop = criteria;
+      stop.negligibleEnergy = (1.0 - parameters.lambda) *
+                              energy.negligibleValue(parameters.relativeEnergyTolerance);
       const MinimiserReport done =
-          solver ? stage.minimiseGaussNewton(x, criteria, observer, cancel)
-                 : stage.minimiseLbfgs(x, criteria, observer);
+          solver ? stage.minimiseGaussNewton(x, stop, observer, cancel)
+                 : stage.minimiseLbfgs(x, stop, observer);
       iterations += done.iterations;
       result.stage2.finalEnergy = done.energy;
     }

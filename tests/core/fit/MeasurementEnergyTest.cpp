@@ -34,6 +34,20 @@ private slots:
     QVERIFY(value < 1e-12); // rounding of (|d|^2 - t^2) only
   }
 
+  // Every target off by the relative error eps gives, to first order, negligibleValue(eps).
+  void negligibleValueIsTheEnergyOfARelativeLengthError() {
+    Setup s(1.0);
+    const double eps = 1e-6;
+    for (std::size_t i = 0; i < s.targets.size(); ++i)
+      s.targets[i] = s.lins[i].value * (1.0 + eps);
+    const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
+    const double value = e.value(e.gather(s.toy.mesh.vertices));
+    const double negligible = e.negligibleValue(eps);
+    QVERIFY2(std::abs(value - negligible) < 1e-5 * negligible,
+             qPrintable(QString("%1 vs %2").arg(value).arg(negligible)));
+    QCOMPARE(e.negligibleValue(0.0), 0.0);
+  }
+
   void matchesThePapersFormulaTermByTerm() {
     Setup s(1.02);
     const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);

@@ -130,6 +130,13 @@ private slots:
     Termination n(c, 100.0);
     QVERIFY(!n.stop(9, 90.0, 1.0));
     QVERIFY(n.stop(10, 80.0, 1.0)); // the iteration limit
+    // A negligible energy stops at once, however much it still changes relatively.
+    c.negligibleEnergy = 1e-6;
+    QVERIFY(Termination(c, 1e-7).stopAtStart(5.0));
+    QVERIFY(!Termination(c, 1e-5).stopAtStart(5.0));
+    Termination g(c, 100.0);
+    QVERIFY(!g.stop(1, 1e-3, 10.0));
+    QVERIFY(g.stop(2, 5e-7, 10.0)); // relative change ~1, but below the floor
   }
 };
 
