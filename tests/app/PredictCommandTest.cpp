@@ -1,0 +1,186 @@
+// Runs the real mensura-cli binary: `train` on the analytic cylinder set of tests/data/sets,
+// then `predict` from it, and predict's one-line errors (issue 4): an unknown measurement
+// (listing the valid ones), a negative, absurd or non-numeric value, a missing model and a
+// model from another format version, each naming the file, with a non-zero exit.
+#include "core/io/Json.h"
+#include "core/io/MeshFile.h"
+
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace mensura;
+
+namespace {
+
+const QString setDir = QString(MENSURA_TEST_DATA_DIR) + "/sets/cylinders";
+
+struct Run {
+  int exitCode = -1;
+  QString out;
+  QString err;
+};
+
+Run cli(const QStringList& arguments) {
+  QProcess process;
+  process.start(MENSURA_CLI, arguments);
+  if (!process.waitForFinished(60000)) {
+    process.kill();
+    return {};
+  }
+  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
+          QString::fromUtf8(process.readAllStandardOutput()),
+          QString::fromUtf8(process.readAllStandardError())};
+}
+
+void checkOneLineError(const Run& run, const QString& file, const QString& needle) {
+  QVERIFY2(run.exitCode == 1, qPrintable(QString::number(run.exitCode) + " " + run.err));
+  QVERIFY2(run.err.endsWith('\n') && run.err.count('\n') == 1, qPrintable(run.err));
+  QVERIFY2(run.err.contains(file), qPrintable(run.err));
+  QVERIFY2(run.err.contains(needle), qPrintable(run.err));
+}
+
+void writeText(const QString& path, const QByteArray& text) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+  f.write(text);
+}
+
+} // namespace
+
+class PredictCommandTest : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString model_;
+
+  QString file(const QString& name) const { return dir_.filePath(name); }
+  Run predictFrom(const QByteArray& json, const QString& name = "m.json") {
+    writeText(file(name), json);
+    return cli({"predict", "--model", model_, "--measurements", file(name), "--out",
+                file("body.ply"), "--quiet"});
+  }
+
+private slots:
+  void initTestCase() {
+    model_ = file("cylinders.mensura-model");
+    const Run train = cli({"train", "--set", setDir, "--out", model_, "--quiet"});
+    QVERIFY2(train.exitCode == 0, qPrintable(train.err));
+    QVERIFY(QFile::exists(model_));
+  }
+
+  void predictsAndReportsEveryMeasurement() {
+    // c2 of the set: radius 100 (a 12-gon), height 1200.
+    writeText(file("c2.json"), R"({"units":"mm","values":{"stature":1200}})");
+    const Run run = cli({"predict", "--model", model_, "--measurements", file("c2.json"), "--out",
+                         file("c2.ply"), "--report", file("c2-report.json"), "--quiet"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QCOMPARE(run.out, QString());
+    const TriangleMesh body = readMesh(file("c2.ply").toStdString());
+    QCOMPARE(body.vertices.rows(), 62);
+    const double top = body.vertices.col(1).maxCoeff() - body.vertices.col(1).minCoeff();
+    QVERIFY2(std::abs(top - 1200.0) < 0.05, qPrintable(QString::number(top)));
+
+    const JsonDocument report = readJsonFile(file("c2-report.json").toStdString());
+    const JsonNode root = report.root();
+    QCOMPARE(root.get("method").asString(), std::string("full"));
+    const JsonNode list = root.get("measurements");
+    QCOMPARE(list.size(), std::size_t{9});
+    bool sawStature = false;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const JsonNode m = list.at(i);
+      if (m.get("name").asString() != "stature") {
+        QCOMPARE(m.get("target").asString(), std::string("inferred"));
+        continue;
+      }
+      sawStature = true;
+      QCOMPARE(m.get("target").asNumber(), 1200.0);
+      QVERIFY(m.get("absError").asNumber() < 0.05);
+    }
+    QVERIFY(sawStature);
+    for (const char* stage : {"featureAnalysis", "stage1", "stage2"})
+      QVERIFY(root.get("stages").get(stage).get("ms").asNumber() >= 0.0);
+  }
+
+  void unknownMeasurementListsTheValidNames() {
+    const Run run = predictFrom(R"({"units":"mm","values":{"statur":1200}})");
+    checkOneLineError(run, file("m.json"), "\"values.statur\" is not a measurement of this model");
+    for (const char* name : {"stature", "mid_height", "chord", "waist", "ring_composite"})
+      QVERIFY2(run.err.contains(name), qPrintable(run.err));
+    QVERIFY(run.err.contains("valid names"));
+  }
+
+  void negativeAbsurdAndNonNumericValues() {
+    checkOneLineError(predictFrom(R"({"units":"mm","values":{"stature":-5}})"), file("m.json"),
+                      "must be positive");
+    checkOneLineError(predictFrom(R"({"units":"mm","values":{"stature":0}})"), file("m.json"),
+                      "must be positive");
+    checkOneLineError(predictFrom(R"({"units":"mm","values":{"stature":4000}})"), file("m.json"),
+                      "absurd");
+    // Within 3 m but far outside what the model was trained on.
+    checkOneLineError(predictFrom(R"({"units":"m","values":{"chord":2.9}})"), file("m.json"),
+                      "absurd for this model");
+    checkOneLineError(predictFrom(R"({"units":"mm","values":{"stature":"tall"}})"),
+                      file("m.json"), "must be a number");
+    checkOneLineError(predictFrom(R"({"units":"mm","values":{"stature":1e999}})"),
+                      file("m.json"), "");
+    checkOneLineError(predictFrom(R"({"units":"furlong","values":{"stature":1200}})"),
+                      file("m.json"), "units");
+    checkOneLineError(predictFrom(R"({"units":"mm","values":{"stature":1200)"), file("m.json"),
+                      "");
+    QVERIFY(!QFile::exists(file("body.ply")));
+  }
+
+  void missingModel() {
+    writeText(file("ok.json"), R"({"units":"mm","values":{"stature":1200}})");
+    const Run run = cli({"predict", "--model", file("absent.mensura-model"), "--measurements",
+                         file("ok.json"), "--out", file("x.ply")});
+    checkOneLineError(run, file("absent.mensura-model"), "does not exist");
+    const Run folder = cli({"predict", "--model", dir_.path(), "--measurements", file("ok.json"),
+                            "--out", file("x.ply")});
+    checkOneLineError(folder, dir_.path(), "folder");
+  }
+
+  void modelFromAnotherVersionOrDamaged() {
+    QFile in(model_);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    const QByteArray bytes = in.readAll();
+    writeText(file("ok.json"), R"({"units":"mm","values":{"stature":1200}})");
+    const auto predictWith = [&](const QString& model) {
+      return cli({"predict", "--model", model, "--measurements", file("ok.json"), "--out",
+                  file("x.ply")});
+    };
+    QByteArray old = bytes;
+    old[8] = 1; // the u32 format version after the 8 magic bytes
+    old[9] = old[10] = old[11] = 0;
+    writeText(file("old.mensura-model"), old);
+    checkOneLineError(predictWith(file("old.mensura-model")), file("old.mensura-model"),
+                      "model format version 1");
+
+    QByteArray flipped = bytes;
+    flipped[bytes.size() / 2] = char(flipped[bytes.size() / 2] ^ 0x40);
+    writeText(file("flipped.mensura-model"), flipped);
+    checkOneLineError(predictWith(file("flipped.mensura-model")), file("flipped.mensura-model"),
+                      "checksum");
+
+    writeText(file("text.mensura-model"), "not a model at all\n");
+    checkOneLineError(predictWith(file("text.mensura-model")), file("text.mensura-model"),
+                      "not a Mensura model");
+  }
+
+  void badCsvCellNamesFileLineAndColumn() {
+    writeText(file("rows.csv"), "subjectid,stature\n1,1200\n2,-3\n");
+    const Run run = cli({"predict", "--model", model_, "--csv", file("rows.csv"), "--row", "2",
+                         "--out", file("x.ply")});
+    checkOneLineError(run, file("rows.csv"), "stature");
+    QVERIFY2(run.err.contains("must be positive"), qPrintable(run.err));
+    const Run all = cli({"predict", "--model", model_, "--csv", file("rows.csv"), "--all",
+                         "--out-dir", file("rows")});
+    checkOneLineError(all, file("rows.csv"), "must be positive");
+  }
+};
+
+QTEST_APPLESS_MAIN(PredictCommandTest)
+#include "PredictCommandTest.moc"
