@@ -1,3 +1,4 @@
 mensura_add_test(SharedGplvmTest SOURCES SharedGplvmTest.cpp)
 mensura_add_test(MeasurementGaussianTest SOURCES MeasurementGaussianTest.cpp)
 mensura_add_test(ShapeSpaceCheckTest SOURCES ShapeSpaceCheckTest.cpp)
+mensura_add_test(EvaluationReportTest SOURCES EvaluationReportTest.cpp)
