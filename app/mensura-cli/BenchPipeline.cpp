@@ -12,6 +12,7 @@
 
 #include "core/fit/Predictor.h"
 #include "core/io/ModelFile.h"
+#include "core/io/TrainingSetFile.h"
 #include "core/measure/Measurer.h"
 #include "core/measure/SyntheticMeasurementSet.h"
 #include "core/mesh/AnalyticShapes.h"
@@ -21,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <map>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -145,6 +147,67 @@ Medians timePredictions(const Predictor& predictor, const Case& c, int given, in
           median(cpu),   int(median(it1)), int(median(it2))};
 }
 
+// Accuracy (issue 4): train on all but the first `heldOut` subjects of a set, measure those
+// digitally, give all their measurements as targets and report per method and measurement
+// kind the mean and max absolute error of the final shape; and how often full is worse than fa.
+int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) {
+  TrainingSet set = loadTrainingSet(setDir);
+  if (heldOut < 1 || std::size_t(heldOut) + 2 > set.subjects.size())
+    throw UsageError("--held-out must be at least 1 and leave 2 subjects to train on");
+  std::vector<Vertices> test;
+  for (int i = 0; i < heldOut; ++i)
+    test.push_back(std::move(set.subjects[std::size_t(i)].vertices));
+  set.subjects.erase(set.subjects.begin(), set.subjects.begin() + heldOut);
+  std::fprintf(stderr, "training on %zu subjects of %s...\n", set.subjects.size(),
+               set.name.c_str());
+  const auto model = std::make_shared<const Model>(trainModel(set));
+  const Measurer measurer(model->faces, model->measurementSet);
+  const Predictor predictor(model, true);
+  struct Stat {
+    double sum = 0, max = 0;
+    int n = 0;
+  };
+  std::map<std::pair<int, std::string>, Stat> stats; // (method, kind)
+  std::vector<double> methodTotal(3, 0.0);
+  int fullWorse = 0, pairs = 0;
+  std::vector<double> faError;
+  for (const Vertices& v : test) {
+    const Eigen::VectorXd values = measurer.measureAll(v);
+    Targets t(std::size_t(values.size()));
+    for (Eigen::Index i = 0; i < values.size(); ++i)
+      t[std::size_t(i)] = values(i);
+    std::vector<double> fa(std::size_t(values.size()));
+    for (const Method m : {Method::FeatureAnalysis, Method::Pca, Method::Full}) {
+      p.method = m;
+      const PredictionResult r = predictor.predict(t, p);
+      for (std::size_t i = 0; i < r.measurements.size(); ++i) {
+        const double e = std::abs(r.measurements[i].error());
+        Stat& s = stats[{int(m), toString(model->measurementSet.measurements[i].kind())}];
+        s.sum += e;
+        s.max = std::max(s.max, e);
+        ++s.n;
+        if (m == Method::FeatureAnalysis) fa[i] = e;
+        if (m == Method::Full) {
+          ++pairs;
+          fullWorse += e > fa[i] + 1e-9;
+        }
+      }
+    }
+  }
+  std::printf("%d held-out subjects of %s (trained on %zu), all %d measurements given; l %g, "
+              "lambda %g, s %d\nabsolute error of the final shape, mm\n\n",
+              heldOut, set.name.c_str(), set.subjects.size(), model->measurementCount(), p.l,
+              p.lambda, p.s);
+  std::printf("%-6s %-14s %6s %10s %10s\n", "method", "kind", "n", "mean", "max");
+  const char* names[] = {"fa", "pca", "full"};
+  for (const auto& [key, s] : stats)
+    std::printf("%-6s %-14s %6d %10.4f %10.4f\n", names[key.first], key.second.c_str(), s.n,
+                s.sum / s.n, s.max);
+  std::printf("\nfull worse than fa for %d of %d (subject, measurement) pairs\n", fullWorse,
+              pairs);
+  return 0;
+}
+
 } // namespace
 
 int runBenchPipeline(int argc, char** argv) {
@@ -159,7 +222,10 @@ int runBenchPipeline(int argc, char** argv) {
       .option("repeats", "R", "timed predictions per case (after one warm-up)", "5")
       .option("solver", "gn|lbfgs", "stage-2 solver", "gn")
       .option("method", "fa|pca|full", "stages to run", "full")
-      .option("model", "MODEL", "time this trained model instead (targets: its training rows)");
+      .option("model", "MODEL", "time this trained model instead (targets: its training rows)")
+      .option("set", "DIR", "accuracy instead of speed: train on this set without its first\n"
+                            "--held-out subjects and report the errors on those, per method")
+      .option("held-out", "N", "with --set: subjects held out", "20");
   if (!cl.parse(argc, argv)) return 0;
   const std::vector<int> givens = integers(cl.text("measurements"), "measurements");
   const int repeats = cl.integer("repeats");
@@ -168,6 +234,7 @@ int runBenchPipeline(int argc, char** argv) {
   p.stage2Solver = cl.text("solver") == "lbfgs" ? Stage2Solver::Lbfgs : Stage2Solver::GaussNewton;
   const std::string method = cl.text("method");
   p.method = method == "fa" ? Method::FeatureAnalysis : method == "pca" ? Method::Pca : Method::Full;
+  if (cl.given("set")) return runAccuracy(cl.text("set"), cl.integer("held-out"), p);
 
   std::vector<Case> cases;
   if (cl.given("model")) {
