@@ -71,6 +71,7 @@ public:
   std::vector<Rgb> vertexColours() const;
 
   void setOverlays(std::vector<MeasurementOverlay> overlays);
+  const std::vector<MeasurementOverlay>& overlays() const { return overlays_; } // cleared by setMesh
   void setOverlaysVisible(bool visible);
   bool overlaysVisible() const { return overlaysVisible_; }
   // Draws one measurement bold (shown even when the overlays are hidden); -1 for none.

@@ -57,8 +57,10 @@ int ErrorTable::rowOf(int index) const {
 void ErrorTable::refresh() {
   const render::LengthUnit unit = session_.unit();
   const QString u = render::symbol(unit);
-  setHorizontalHeaderLabels({tr("Measurement"), tr("Target %1").arg(u), tr("Achieved %1").arg(u),
-                             tr("Error mm"), tr("Error %"), tr("Source")});
+  // Two-line headers keep the number columns narrow, so the names are readable in the dock.
+  setHorizontalHeaderLabels({tr("Measurement"), tr("Target\n(%1)").arg(u),
+                             tr("Achieved\n(%1)").arg(u), tr("Error\n(mm)"), tr("Error\n(%)"),
+                             tr("Source")});
   const auto result = session_.result();
   const bool sorting = isSortingEnabled();
   setSortingEnabled(false);
@@ -83,6 +85,7 @@ void ErrorTable::refresh() {
     }
     auto* name = new QTableWidgetItem(QString::fromStdString(session_.definition(i).label));
     name->setData(Qt::UserRole, i);
+    name->setToolTip(name->text()); // elided in a narrow dock
     setItem(i, Name, name);
     setItem(i, Target, new NumberItem(o.target, formatLength(o.target, unit, false)));
     setItem(i, Achieved, new NumberItem(o.achieved, formatLength(o.achieved, unit, false)));

@@ -374,8 +374,8 @@ void MainWindow::restoreSettings() {
     const QList<QDockWidget*> docks = findChildren<QDockWidget*>();
     QList<QDockWidget*> left, right;
     for (QDockWidget* d : docks) (dockWidgetArea(d) == Qt::LeftDockWidgetArea ? left : right) << d;
-    resizeDocks(left, QList<int>(left.size(), 420), Qt::Horizontal);
-    resizeDocks(right, QList<int>(right.size(), 470), Qt::Horizontal);
+    resizeDocks(left, QList<int>(left.size(), 410), Qt::Horizontal);
+    resizeDocks(right, QList<int>(right.size(), 530), Qt::Horizontal); // the table's names
   }
   if (const auto u =
           render::lengthUnitFromString(settings.value("unit", "cm").toString().toStdString()))
@@ -536,9 +536,10 @@ void MainWindow::maybeFinishAutomation() {
   // Let the final body reach a frame first.
   QTimer::singleShot(50, this, [this] {
     bool ok = true;
-    if (!startup_.screenshot.isEmpty()) ok = saveScreenshot(startup_.screenshot) && ok;
+    // The window first: saving the view writes the status bar, whose layout would lag a frame.
     if (!startup_.windowScreenshot.isEmpty())
       ok = saveWindowScreenshot(startup_.windowScreenshot) && ok;
+    if (!startup_.screenshot.isEmpty()) ok = saveScreenshot(startup_.screenshot) && ok;
     if (startup_.quit) QApplication::exit(ok ? 0 : 1);
   });
 }
@@ -562,7 +563,9 @@ void MainWindow::onShapeChanged(quint64 id, Stage, bool) {
 void MainWindow::onResultChanged() {
   onShapeChanged(session_.result()->id, session_.shapeStage(), true);
   updateColourMap(true);
+  const bool firstOverlays = viewport_->scene().overlays().empty();
   updateOverlays();
+  if (firstOverlays) viewport_->reframe(); // the height rods beside the body
   finalPending_ = true;
   updateStatus();
   viewport_->refresh();
@@ -615,9 +618,11 @@ void MainWindow::setColourMap(ColourMap map) {
                 tr("Pin a body as the reference or load a reference mesh first."));
     map = colourMap_ == ColourMap::DistanceToReference ? ColourMap::None : colourMap_;
   }
+  const bool barChanged = (map == ColourMap::None) != (colourMap_ == ColourMap::None);
   colourMap_ = map;
   colourBox_->setCurrentIndex(colourBox_->findData(int(map)));
   updateColourMap(true);
+  if (barChanged) viewport_->reframe(); // the body moves aside for the scalar bar
   viewport_->refresh();
 }
 

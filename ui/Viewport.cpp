@@ -110,6 +110,13 @@ void Viewport::setView(render::View view) {
   update();
 }
 
+void Viewport::reframe() {
+  if (!cameraIsPreset_) return;
+  if (width() <= 0 || height() <= 0 || !isVisible()) viewPending_ = true;
+  scene_.setView(pendingView_, aspect());
+  update();
+}
+
 void Viewport::paintGL() {
   if (!window_->GetReadyForRendering()) return;
   inPaint_ = true;

@@ -28,6 +28,9 @@ public:
   // Aims the camera (at the current widget size) and repaints.
   void setView(render::View view);
   void resetView() { setView(render::View::Front); }
+  // Re-aims the current standard view when the user has not moved the camera since, so that
+  // what joined the scene (height rods, the scalar bar) is framed too; else leaves it alone.
+  void reframe();
   // Call after changing the scene; schedules a repaint.
   void refresh() { update(); }
   // Frames drawn so far (paintGL calls), for tests and latency measurement.
