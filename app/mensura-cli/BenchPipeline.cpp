@@ -170,7 +170,7 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
   std::map<std::pair<int, std::string>, Stat> stats; // (method, kind)
   std::vector<double> methodTotal(3, 0.0);
   int fullWorse = 0, pairs = 0;
-  std::vector<double> faError;
+  std::map<std::string, Stat> full; // per measurement, method full
   for (const Vertices& v : test) {
     const Eigen::VectorXd values = measurer.measureAll(v);
     Targets t(std::size_t(values.size()));
@@ -188,6 +188,10 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
         ++s.n;
         if (m == Method::FeatureAnalysis) fa[i] = e;
         if (m == Method::Full) {
+          Stat& f = full[model->measurementSet.measurements[i].name];
+          f.sum += e;
+          f.max = std::max(f.max, e);
+          ++f.n;
           ++pairs;
           fullWorse += e > fa[i] + 1e-9;
         }
@@ -205,6 +209,14 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
                 s.sum / s.n, s.max);
   std::printf("\nfull worse than fa for %d of %d (subject, measurement) pairs\n", fullWorse,
               pairs);
+  std::vector<std::pair<double, std::string>> worst;
+  for (const auto& [name, f] : full)
+    worst.emplace_back(f.max, name);
+  std::sort(worst.rbegin(), worst.rend());
+  std::printf("\nfull, largest errors by measurement (mm):\n");
+  for (std::size_t i = 0; i < std::min<std::size_t>(8, worst.size()); ++i)
+    std::printf("  %-32s mean %9.4f  max %9.4f\n", worst[i].second.c_str(),
+                full[worst[i].second].sum / full[worst[i].second].n, worst[i].first);
   return 0;
 }
 
