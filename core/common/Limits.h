@@ -12,6 +12,10 @@ struct Limits {
   std::size_t maxVertices = 5'000'000;
   std::size_t maxFaces = 10'000'000;
   std::size_t maxSubjects = 20'000;
+  // Subjects x template vertices of one training set: the loader keeps every subject's
+  // coordinates (24 bytes a vertex), so this bounds a set at 6 GB, while 20,000 subjects of a
+  // 5-million-vertex template would pass the two limits above and still need 2.4 TB.
+  std::size_t maxSetVertices = 250'000'000;
   std::size_t maxMeasurements = 1'000;
   std::size_t maxLandmarks = 10'000;
   std::size_t maxJsonDepth = 64;

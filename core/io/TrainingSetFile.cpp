@@ -294,6 +294,13 @@ TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoad
     throw InputError(measurementsFile.string(), e.what());
   }
   if (!options.loadSubjects) return set;
+  // Both factors are bounded (maxSubjects, maxVertices), so the product fits in 64 bits.
+  const auto templateVertices = static_cast<std::size_t>(set.templateMesh.vertices.rows());
+  if (entries.size() * templateVertices > limits.maxSetVertices)
+    throw InputError(manifestFile.string(),
+                     "too large: " + std::to_string(entries.size()) + " subjects of " +
+                         std::to_string(templateVertices) + " vertices, more than the limit of " +
+                         std::to_string(limits.maxSetVertices) + " subject vertices in a set");
 
   // The template's faces are validated; a subject repeating them needs no second analysis.
   MeshReadOptions subjectOptions = meshOptions;

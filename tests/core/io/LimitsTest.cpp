@@ -106,6 +106,7 @@ private slots:
     QCOMPARE(defaultLimits.maxVertices, std::size_t{5'000'000});
     QCOMPARE(defaultLimits.maxFaces, std::size_t{10'000'000});
     QCOMPARE(defaultLimits.maxSubjects, std::size_t{20'000});
+    QCOMPARE(defaultLimits.maxSetVertices, std::size_t{250'000'000});
     QCOMPARE(defaultLimits.maxMeasurements, std::size_t{1'000});
     QCOMPARE(defaultLimits.maxLandmarks, std::size_t{10'000});
     QCOMPARE(defaultLimits.maxBodyParts, std::size_t{1'000});
@@ -152,12 +153,15 @@ private slots:
 
   void plyListAnnouncingBillionsOfCorners() {
     // One face whose corner list claims 2^32 - 1 entries: refused as truncated, not reserved.
+    // The file holds the bytes of a triangle, so the header's size check passes it on.
     std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
                       "property float x\nproperty float y\nproperty float z\n"
                       "element face 1\nproperty list uint int vertex_indices\nend_header\n";
     ply += std::string(36, '\0');
     ply += std::string("\xff\xff\xff\xff", 4);
-    QVERIFY(meshError(ply, MeshFormat::Ply).startsWith("in.mesh: truncated: the file ends inside "));
+    ply += std::string(12, '\0');
+    QVERIFY2(meshError(ply, MeshFormat::Ply).startsWith("in.mesh: truncated: the file ends inside "),
+             qPrintable(meshError(ply, MeshFormat::Ply)));
   }
 
   void offAnnouncingATrillionVertices() {
@@ -235,6 +239,23 @@ private slots:
              qPrintable(message));
     QVERIFY2(peakMiB() - before < 400,
              qPrintable(QString("refusing took %1 MiB").arg(peakMiB() - before)));
+  }
+
+  void setPastTheSubjectVertexLimit() {
+    // The default, 250 million subject vertices, needs 4,000 subjects of a 62,500-vertex
+    // template; the same check with a limit just below the committed set's 3 x 62 vertices.
+    // Refused after the template is read and before any subject is.
+    const SetCopy set;
+    TrainingSetLoadOptions options;
+    options.limits.maxSetVertices = 3 * 62 - 1;
+    fs::remove(set.dir() / "subjects" / "c1.ply"); // a loader that read subjects would say so
+    QCOMPARE(errorOf([&] { loadTrainingSet(set.dir(), options); })
+                 .replace(QString::fromStdString(set.dir().string()), "SET"),
+             QString("SET/manifest.json: too large: 3 subjects of 62 vertices, more than the "
+                     "limit of 185 subject vertices in a set"));
+    options.limits.maxSetVertices = 3 * 62;
+    fs::copy_file(committedSet / "subjects" / "c1.ply", set.dir() / "subjects" / "c1.ply");
+    QCOMPARE(loadTrainingSet(set.dir(), options).subjects.size(), std::size_t{3});
   }
 
   void manifestPathsThatClimbOutOfTheFolder_data() {
