@@ -8,6 +8,10 @@
 #include "core/mesh/MeshValidation.h"
 #include "core/population/synthetic/MeshIntersections.h"
 
+#include "core/io/TrainingSetFile.h"
+
+#include <QProcess>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <cmath>
@@ -166,6 +170,43 @@ private slots:
         const double stature = measurer.measure(t->measurementSet.indexOf("stature"), v);
         QVERIFY2(std::abs(stature / targets.values.at("stature") - 1.0) < 0.01, what.c_str());
       }
+  }
+
+  void cliWritesASetThatTrainAndMeasureAccept() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString set = dir.filePath("set");
+    const auto run = [](const QStringList& arguments) {
+      QProcess p;
+      p.start(MENSURA_CLI, arguments);
+      const bool finished = p.waitForFinished(300000);
+      const QString output = QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError());
+      return std::pair{finished && p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0, output};
+    };
+    auto [ok, output] = run({"synth", "--out", set, "--subjects", "6", "--seed", "5", "--sex", "mixed",
+                             "--resolution", "low", "--threads", "2"});
+    QVERIFY2(ok, qPrintable(output));
+    const TrainingSet loaded = loadTrainingSet(set.toStdString());
+    QCOMPARE(loaded.subjects.size(), std::size_t(6));
+    QCOMPARE(loaded.templateMesh.faceCount(), faceBudget(Resolution::Low));
+    QCOMPARE(loaded.subjects[3].metadata.at("sex"), std::string("male"));
+    // The same seed through the library gives the same bodies (as written, in double precision).
+    SyntheticOptions options;
+    options.subjects = 6;
+    options.seed = 5;
+    options.resolution = Resolution::Low;
+    const TrainingSet direct = generateSyntheticPopulation(options);
+    QVERIFY((direct.subjects[5].vertices - loaded.subjects[5].vertices).cwiseAbs().maxCoeff() < 1e-9);
+    std::tie(ok, output) = run({"train", "--set", set, "--out", dir.filePath("m.model")});
+    QVERIFY2(ok, qPrintable(output));
+    QVERIFY(QFileInfo::exists(dir.filePath("m.model")));
+    std::tie(ok, output) = run({"measure", "--set", set, "--mesh", set + "/subjects/synth-00002.ply"});
+    QVERIFY2(ok, qPrintable(output));
+    QVERIFY2(output.contains("biacromial_breadth"), qPrintable(output));
+    // Bad options are refused with a message naming them.
+    std::tie(ok, output) = run({"synth", "--out", set, "--resolution", "huge"});
+    QVERIFY(!ok);
+    QVERIFY2(output.contains("--resolution"), qPrintable(output));
   }
 
   void matchesAnsurPerSex_data() {
