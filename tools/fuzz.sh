@@ -9,17 +9,18 @@
 # and the regression inputs in tests/fuzz/corpus/<target>/, and keeps what it learns in
 # build/fuzz/corpus/<target>/ for the next run. A crashing input is saved as
 # build/fuzz/findings/<target>/crash-*: copy it into tests/fuzz/corpus/<target>/ once fixed,
-# so FuzzReplayTest keeps it fixed. Environment: MENSURA_JOBS (build jobs, default nproc).
+# so FuzzReplayTest keeps it fixed. Environment: MENSURA_JOBS (build jobs, default nproc),
+# MENSURA_FUZZ_BUILD (build folder, default build/fuzz).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 seconds=${1:-30}
 shift || true
-build=build/fuzz
+build=${MENSURA_FUZZ_BUILD:-build/fuzz}
 jobs=${MENSURA_JOBS:-$(nproc)}
 
 echo "== fuzz: configure, build"
-cmake --preset fuzz >/dev/null
+cmake --preset fuzz -B "$build" >/dev/null
 cmake --build "$build" --target fuzzers -j "$jobs"
 
 targets=("$@")
