@@ -135,9 +135,9 @@ Medians timePredictions(const Predictor& predictor, const Case& c, int given, in
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (r < 0) continue;
-    fa.push_back(res.featureAnalysis.milliseconds);
-    s1.push_back(res.stage1.milliseconds);
-    s2.push_back(res.stage2.milliseconds);
+    fa.push_back(res.featureAnalysis.cpuMilliseconds);
+    s1.push_back(res.stage1.cpuMilliseconds);
+    s2.push_back(res.stage2.cpuMilliseconds);
     total.push_back(ms);
     cpu.push_back(cpuMs);
     it1.push_back(res.stage1.iterations);
@@ -263,8 +263,9 @@ int runBenchPipeline(int argc, char** argv) {
     }
   }
 
-  std::printf("stage-2 solver %s, method %s, %d timed predictions per row (medians, ms; cpu =\n"
-              "the predicting thread's CPU time, the figure that holds on a busy machine)\n\n",
+  std::printf("stage-2 solver %s, method %s, %d timed predictions per row (medians, ms; fa,\n"
+              "stage 1, stage 2 and cpu are the predicting thread's CPU time, the figure that\n"
+              "holds on a busy machine; total is the wall clock)\n\n",
               p.stage2Solver == Stage2Solver::GaussNewton ? "gauss-newton" : "lbfgs",
               method.c_str(), repeats);
   std::printf("%9s %8s %4s %5s | %8s %9s %5s %9s %5s %9s %9s | %10s %7s\n", "triangles",

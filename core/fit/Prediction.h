@@ -65,7 +65,8 @@ struct MeasurementOutcome {
 };
 
 struct StageReport {
-  double milliseconds = 0.0;
+  double milliseconds = 0.0;    // wall clock
+  double cpuMilliseconds = 0.0; // CPU time of the predicting thread: holds on a busy machine
   int iterations = 0; // summed over the relinearisations
   double finalEnergy = 0.0;
 };

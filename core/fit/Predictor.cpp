@@ -12,6 +12,7 @@
 #include "core/model/ShapeSpace.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -44,6 +45,13 @@ struct Predictor::Impl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// CPU time of the calling thread, in ms.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -110,6 +118,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   // Feature analysis (§3.3): infer the unset measurements, W = B P, clamp at l.
   cancel.throwIfCancelled();
   auto start = Clock::now();
+  double cpuStart = threadCpuMs();
   const InferredMeasurements inferred = inferMeasurements(m.measurementStatistics, targets);
   Eigen::VectorXd z = clampWeights(normalisedWeights(m.featureAnalysis, inferred.values),
                                    parameters.l);
@@ -123,12 +132,14 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   }
   result.featureAnalysisVertices = *shape;
   result.featureAnalysis.milliseconds = millisecondsSince(start);
+  result.featureAnalysis.cpuMilliseconds = threadCpuMs() - cpuStart;
   report(Stage::FeatureAnalysis, 0, 0, 0.0, shape, true);
 
   const bool fit = !given.empty();
   // Stage 1 (§4.1): E_m over the normalised weights, relinearised s times, then clamped.
   if (parameters.method != Method::FeatureAnalysis && fit) {
     start = Clock::now();
+    cpuStart = threadCpuMs();
     Vertices current = *shape;
     int iterations = 0;
     for (int r = 0; r < parameters.s; ++r) {
@@ -153,6 +164,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     shape = std::make_shared<const Vertices>(shapeOf(space, z));
     result.stage1.iterations = iterations;
     result.stage1.milliseconds = millisecondsSince(start);
+    result.stage1.cpuMilliseconds = threadCpuMs() - cpuStart;
     report(Stage::Stage1, parameters.s - 1, iterations, result.stage1.finalEnergy, shape, true);
   }
   result.stage1Vertices = *shape;
@@ -166,6 +178,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
   if (parameters.method == Method::Full && fit) {
     start = Clock::now();
+    cpuStart = threadCpuMs();
     const SmoothnessSolver* solver = parameters.stage2Solver == Stage2Solver::GaussNewton
                                          ? &smoothnessSolver()
                                          : nullptr;
@@ -196,6 +209,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     shape = std::make_shared<const Vertices>(std::move(x));
     result.stage2.iterations = iterations;
     result.stage2.milliseconds = millisecondsSince(start);
+    result.stage2.cpuMilliseconds = threadCpuMs() - cpuStart;
     const Eigen::VectorXd values = measurer.measureAll(*shape);
     for (int i = 0; i < count; ++i)
       result.measurements[std::size_t(i)].achieved = values(i);
