@@ -2,6 +2,12 @@
 
 #include <exception>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 namespace mensura::ui {
 
 PredictionWorker::PredictionWorker(QObject* parent) : QObject(parent) {
@@ -61,6 +67,11 @@ bool PredictionWorker::idle() const {
 }
 
 void PredictionWorker::run() {
+#ifdef __linux__
+  // Below the GUI thread (Linux nices threads one by one): on a busy machine the frame that
+  // shows the body, drawn by the GUI thread and Mesa's threads, comes before the refinement.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), workerNice);
+#endif
   for (;;) {
     Job job;
     CancellationToken token;

@@ -50,6 +50,9 @@ public:
   // Minimum time between two intermediate shapes (stage ends are always reported).
   void setShapeInterval(std::chrono::milliseconds interval) { shapeInterval_ = interval; }
 
+  // The worker thread's nice value (Linux), above the GUI's 0.
+  static constexpr int workerNice = 4;
+
   struct Counters {
     int requested = 0, started = 0, completed = 0, cancelled = 0, failed = 0;
   };
