@@ -609,6 +609,8 @@ void MainWindow::updateStatus() {
     const double unusual = 1.5 * std::sqrt(double(session_.model().componentCount()));
     shapeNote_->setStyleSheet(sd > unusual ? "color: rgb(200,90,0); font-weight: bold;" : "");
     shapeNote_->setToolTip(sd > unusual ? tr("Far outside the training population") : QString());
+    // A permanent status-bar widget keeps the width of its first text unless told otherwise.
+    shapeNote_->setMinimumWidth(shapeNote_->sizeHint().width());
   }
 }
 
