@@ -186,6 +186,7 @@ private slots:
         CancellationSource source;
         PredictionParameters p;
         p.stage2Solver = solver;
+        p.l = 0.5; // the clamp after stage 1 leaves stage 2 work for more than two iterations
         bool cancelled = false, reportedAfter = false;
         QVERIFY_THROWS_EXCEPTION(Cancelled, predictor_->predict(all(heldOutValues_[3]), p,
                                                                 [&](const Progress& x) {

@@ -112,6 +112,73 @@ private slots:
              qPrintable(QString::number((found - target).rowwise().norm().maxCoeff())));
   }
 
+  // Where every target is met the residuals vanish and the Gauss-Newton curvature is the exact
+  // Hessian of E_m: compare it with central differences of the analytic gradient.
+  void curvatureIsTheHessianWhereTheTargetsAreMet() {
+    const KnownSpace k;
+    const test::ToyLayout layout = test::toyLayout(1500);
+    const Measurer measurer(k.base.faces, test::toyMeasurements(layout));
+    Eigen::VectorXd z(k.space.sd.size());
+    z << 0.3, -0.7, 0.2;
+    const Vertices at = shapeOf(k.space, z);
+    std::vector<Linearisation> lins;
+    std::vector<double> targets;
+    for (int i = 0; i < measurer.count(); ++i) {
+      lins.push_back(measurer.linearise(i, at));
+      targets.push_back(lins.back().value);
+    }
+    const MeasurementEnergy energy(lins, targets, at);
+    const ShapeSpaceFit fit(k.space, energy);
+    const Eigen::MatrixXd analytic = fit.curvature(z, 0.0);
+    Eigen::MatrixXd numeric(z.size(), z.size());
+    for (Eigen::Index i = 0; i < z.size(); ++i) {
+      Eigen::VectorXd up = z, down = z, gUp, gDown;
+      up(i) += 1e-5;
+      down(i) -= 1e-5;
+      fit.energy(up, gUp);
+      fit.energy(down, gDown);
+      numeric.col(i) = (gUp - gDown) / 2e-5;
+    }
+    const double difference = (analytic - numeric).norm() / numeric.norm();
+    QVERIFY2(difference < 1e-6, qPrintable(QString::number(difference)));
+    // the damping adds its share of the largest diagonal entry
+    const Eigen::MatrixXd damped = fit.curvature(z, 1e-3);
+    QVERIFY(((damped - analytic) - 1e-3 * analytic.diagonal().maxCoeff() *
+                                       Eigen::MatrixXd::Identity(z.size(), z.size()))
+                .norm() < 1e-9 * analytic.norm());
+  }
+
+  // A stature (one residual ~ L^2) beside two circumferences (many residuals ~ (L/N)^2 each)
+  // is badly conditioned; preconditioned, the paper's defaults (s = 3, 100 iterations) meet
+  // the targets well inside the iteration cap.
+  void meetsMixedTargetsWithinThePapersIterationCap() {
+    const KnownSpace k;
+    const test::ToyLayout layout = test::toyLayout(1500);
+    MeasurementSet set = test::toyMeasurements(layout);
+    std::erase_if(set.measurements, [](const MeasurementDefinition& m) {
+      return m.name != "stature" && m.name != "waist" && m.name != "hip";
+    });
+    const Measurer measurer(k.base.faces, set);
+    const Eigen::VectorXd goal = measurer.measureAll(k.shapeWith({-1.2, 0.9, -0.6}));
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(k.space.sd.size());
+    int iterations = 0;
+    for (int r = 0; r < 3; ++r) {
+      const Vertices at = shapeOf(k.space, z);
+      std::vector<Linearisation> lins;
+      for (int i = 0; i < measurer.count(); ++i)
+        lins.push_back(measurer.linearise(i, at));
+      const MeasurementEnergy energy(lins, {goal.data(), goal.data() + goal.size()}, at);
+      TerminationCriteria criteria;
+      criteria.negligibleEnergy = energy.negligibleValue(criteria.relativeEnergyTolerance);
+      const MinimiserReport report = ShapeSpaceFit(k.space, energy).minimise(z, criteria);
+      QVERIFY2(report.iterations < criteria.maxIterations, qPrintable(QString::number(r)));
+      iterations += report.iterations;
+    }
+    const double error = (measurer.measureAll(shapeOf(k.space, z)) - goal).cwiseAbs().maxCoeff();
+    QVERIFY2(error < 0.05, qPrintable(QString::number(error)));
+    QVERIFY2(iterations < 100, qPrintable(QString::number(iterations)));
+  }
+
   void nothingToFitIsANoOp() {
     const KnownSpace k;
     const MeasurementEnergy none;
