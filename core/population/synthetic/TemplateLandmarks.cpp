@@ -183,7 +183,9 @@ void defineParts(BodyTemplate& t, const std::vector<int>& dominant) {
     }
   }
   // The neck is a band along its axis around the level of the Adam's apple (where its girth is
-  // taken), whatever the trapezius and jaw blends make of the dominance there.
+  // taken), whatever the trapezius and jaw blends make of the dominance there. It reaches 130 mm
+  // from the axis because at the sides the neck flares into the trapezius: at 90 mm the girth's
+  // plane left the band there on most subjects, and its slice fell apart into open pieces.
   const Vec3 neckAxis = (k.neckTop - k.neckBase).normalized();
   const double apple = 28.0; // the infrathyroid's station along the neck (defineLandmarks)
   for (int f = 0; f < m.faceCount(); ++f) {
@@ -191,7 +193,7 @@ void defineParts(BodyTemplate& t, const std::vector<int>& dominant) {
     const Vec3 c = centroid(m, f) - k.neckBase;
     const double along = c.dot(neckAxis);
     const double radial = (c - along * neckAxis).norm();
-    const bool inBand = along > apple - 28.0 && along < apple + 40.0 && radial < 90.0;
+    const bool inBand = along > apple - 28.0 && along < apple + 40.0 && radial < 130.0;
     if (inBand && (s == index(Segment::Torso) || s == index(Segment::Neck) || s == index(Segment::Head)))
       s = index(Segment::Neck);
     else if (s == index(Segment::Neck))
@@ -231,8 +233,13 @@ void defineLandmarks(BodyTemplate& t) {
   lm["cervicale"] = find.nearest(onCore(t, S::Neck, 0, 35, -neckB(35)), midline({S::Neck, S::Torso}), "cervicale");
   lm["infrathyroid"] = find.nearest(onCore(t, S::Neck, 0, 28, coreSlice(t, S::Neck, 28).frontDepth), // see defineParts
                                     midline({S::Neck}), "infrathyroid");
+  // The neck girth's plane is normal to the back of the neck between these two, 80 mm apart:
+  // the upper one lies above the neck band (defineParts), in the head part, and searching the
+  // band alone would pull it down to the band's top edge, a few mm from the lower one, leaving
+  // the normal to the mesh's noise.
   lm["neck_back_low"] = find.nearest(onCore(t, S::Neck, 0, 50, -neckB(50)), midline({S::Neck}), "neck back");
-  lm["neck_back_high"] = find.nearest(onCore(t, S::Neck, 0, 130, -neckB(130)), midline({S::Neck}), "neck back");
+  lm["neck_back_high"] =
+      find.nearest(onCore(t, S::Neck, 0, 130, -neckB(130)), midline({S::Neck, S::Head}), "neck back");
 
   // Trunk.
   const int crotch = crotchVertex(t.mesh);
