@@ -120,6 +120,7 @@ public:
   std::uint64_t size() const override { return bytes_.size(); }
   void seek(std::uint64_t offset) override { at_ = static_cast<std::size_t>(offset); }
   void read(char* data, std::size_t count) override {
+    if (count == 0) return; // an empty matrix has no data pointer, and memcpy needs one
     std::memcpy(data, bytes_.data() + at_, count);
     at_ += count;
   }

@@ -82,6 +82,7 @@ void readAscii(std::string_view text, MeshBuilder& builder, Soup& soup,
   std::string_view line;
   enum class State { Outside, InSolid, InFacet, InLoop } state = State::Outside;
   int cornersInLoop = 0;
+  bool facetHasLoop = false; // a facet holds exactly one loop: one triangle, one place
   long facetLine = 0;
   while (lines.next(line)) {
     const long number = lines.lineNumber();
@@ -97,11 +98,13 @@ void readAscii(std::string_view text, MeshBuilder& builder, Soup& soup,
     } else if (equalsIgnoringCase(keyword, "facet")) {
       expect(State::InSolid, "outside a solid or inside a facet");
       state = State::InFacet;
+      facetHasLoop = false;
       facetLine = number;
       if (soup.places.size() >= builder.options().limits.maxFaces)
         builder.checkCounts(0, soup.places.size() + 1);
     } else if (equalsIgnoringCase(keyword, "outer")) {
       expect(State::InFacet, "outside a facet");
+      if (facetHasLoop) builder.fail("facet has a second 'outer loop'; a facet is one triangle", number);
       state = State::InLoop;
       cornersInLoop = 0;
     } else if (equalsIgnoringCase(keyword, "vertex")) {
@@ -123,8 +126,10 @@ void readAscii(std::string_view text, MeshBuilder& builder, Soup& soup,
                          " vertices; a face needs exactly three in STL",
                      number);
       state = State::InFacet;
+      facetHasLoop = true;
     } else if (equalsIgnoringCase(keyword, "endfacet")) {
       expect(State::InFacet, "outside a facet or before 'endloop'");
+      if (!facetHasLoop) builder.fail("facet without an 'outer loop'", number);
       soup.places.push_back(facetLine);
       state = State::InSolid;
     } else if (equalsIgnoringCase(keyword, "endsolid")) {
