@@ -44,14 +44,15 @@ install(FILES ${man_gz} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 configure_file(changelog.in "${gen}/changelog" @ONLY)
 add_custom_command(OUTPUT "${gen}/changelog.gz"
   COMMAND gzip -9nc "${gen}/changelog" > "${gen}/changelog.gz" DEPENDS "${gen}/changelog")
-install(FILES copyright "${gen}/changelog.gz" DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# Debian wants them in /usr/share/doc/<package> (CMAKE_INSTALL_DOCDIR would say "Mensura").
+install(FILES copyright "${gen}/changelog.gz" DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/mensura)
 
 add_custom_target(mensura_packaging_files ALL DEPENDS ${icon_pngs} ${man_gz} "${gen}/changelog.gz")
 
 # CPack.
 set(CPACK_PACKAGE_NAME mensura)
 set(CPACK_PACKAGE_VENDOR "The Mensura developers")
-set(CPACK_PACKAGE_CONTACT "The Mensura developers <mensura@localhost>")
+set(CPACK_PACKAGE_CONTACT "The Mensura developers <mensura@example.org>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "realistic 3D human bodies from anthropometric measurements")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
@@ -63,14 +64,15 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON) # Depends derived from the linked libraries
+# The extended description only: CPack puts the summary above it, indents each line by one
+# space and turns the empty line into " ." (a leading space here would make lines verbatim).
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-"realistic 3D human bodies from anthropometric measurements
- Mensura turns anthropometric measurements (stature, chest, waist, hip, limb
- lengths, girths) into a realistic 3D human body that has exactly those
- measurements, following Wuhrer and Shu's method: a statistical shape model
- learnt from registered bodies, refined by optimisation.
- .
- The package contains the Qt designer (mensura), with measurement sliders, colour
- maps and error overlays, and the command-line tool (mensura-cli) for batch
- prediction, training and evaluation. A default population is built in.")
+"Mensura turns anthropometric measurements (stature, chest, waist, hip, limb
+lengths, girths) into a realistic 3D human body that has exactly those
+measurements, following Wuhrer and Shu's method: a statistical shape model
+learnt from registered bodies, refined by optimisation.
+
+The package contains the Qt designer (mensura), with measurement sliders,
+colour maps and error overlays, and the command-line tool (mensura-cli) for
+batch prediction, training and evaluation. A default population is built in.")
 include(CPack)

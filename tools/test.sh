@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds Mensura and runs the whole test suite: the Release build (with assertions), then the
-# same suite under AddressSanitizer + UndefinedBehaviorSanitizer. Installs missing Debian
+# same suite under AddressSanitizer + UndefinedBehaviorSanitizer, then the fuzzers for 30 s each
+# (tools/fuzz.sh) and the Debian package check (tools/package-test.sh). Installs missing Debian
 # packages first. Run from anywhere, as root or with sudo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,3 +15,6 @@ for preset in release asan; do
   cmake --build --preset "$preset" -j "$jobs"
   ctest --preset "$preset" -j "$jobs"
 done
+
+tools/fuzz.sh 30
+tools/package-test.sh build/release
