@@ -185,7 +185,9 @@ void defineParts(BodyTemplate& t, const std::vector<int>& dominant) {
   // The neck is a band along its axis around the level of the Adam's apple (where its girth is
   // taken), whatever the trapezius and jaw blends make of the dominance there. It reaches 130 mm
   // from the axis because at the sides the neck flares into the trapezius: at 90 mm the girth's
-  // plane left the band there on most subjects, and its slice fell apart into open pieces.
+  // plane left the band there on most subjects, and its slice fell apart into open pieces. It
+  // starts 40 mm below the apple, as the plane's back drops that far on a subject whose back of
+  // the neck tilts forward (17 degrees on one of 120).
   const Vec3 neckAxis = (k.neckTop - k.neckBase).normalized();
   const double apple = 28.0; // the infrathyroid's station along the neck (defineLandmarks)
   for (int f = 0; f < m.faceCount(); ++f) {
@@ -193,7 +195,7 @@ void defineParts(BodyTemplate& t, const std::vector<int>& dominant) {
     const Vec3 c = centroid(m, f) - k.neckBase;
     const double along = c.dot(neckAxis);
     const double radial = (c - along * neckAxis).norm();
-    const bool inBand = along > apple - 28.0 && along < apple + 40.0 && radial < 130.0;
+    const bool inBand = along > apple - 40.0 && along < apple + 40.0 && radial < 130.0;
     if (inBand && (s == index(Segment::Torso) || s == index(Segment::Neck) || s == index(Segment::Head)))
       s = index(Segment::Neck);
     else if (s == index(Segment::Neck))
