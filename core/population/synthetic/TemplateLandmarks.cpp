@@ -2,6 +2,7 @@
 
 #include "core/population/BodyMeasurements.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <set>
@@ -12,6 +13,7 @@ namespace mensura::synth {
 namespace {
 
 const Vec3 X = Vec3::UnitX(), Y = Vec3::UnitY(), Z = Vec3::UnitZ();
+const char* const thighGirthPartName = "thigh_girth_right";
 
 Vec3 mirrorX(const Vec3& p) { return {-p.x(), p.y(), p.z()}; }
 
@@ -205,6 +207,18 @@ void defineParts(BodyTemplate& t, const std::vector<int>& dominant) {
   for (int s = 0; s < segmentCount; ++s) parts[std::size_t(s)].name = std::string(nameOf(Segment(s)));
   for (int f = 0; f < m.faceCount(); ++f)
     parts[std::size_t(t.faceSegment[std::size_t(f)])].faces.push_back(f);
+  // The thigh girth's part: the right thigh plus the torso's hip and groin above it, 60 mm up.
+  // Its plane, normal to the thigh at the gluteal furrow, climbs over the greater trochanter (and
+  // on one subject the groin) to 30 mm above the thigh's upper boundary, while the horizontal
+  // buttock girth comes as low at the side on others, so no boundary keeps both in their own
+  // segment; parts may overlap. 40 mm off the midline keeps the crotch and the left side out.
+  BodyPart girth{thighGirthPartName, parts[std::size_t(index(Segment::ThighRight))].faces};
+  for (int f : parts[std::size_t(index(Segment::Torso))].faces) {
+    const Vec3 c = centroid(m, f);
+    if (-c.x() > 40.0 && c.y() < crotchY + 72.0) girth.faces.push_back(f);
+  }
+  std::sort(girth.faces.begin(), girth.faces.end());
+  parts.push_back(girth);
   t.measurementSet.parts = parts;
   t.fitSet.parts = parts;
 }
@@ -491,9 +505,10 @@ void defineMeasurements(BodyTemplate& t) {
   m.push_back(fromCatalogue("chest_circumference", horizontal("chest_point_right", Segment::Torso)));
   m.push_back(fromCatalogue("waist_circumference", horizontal("omphalion", Segment::Torso)));
   m.push_back(fromCatalogue("buttock_circumference", horizontal("buttock_point_right", Segment::Torso)));
-  m.push_back(fromCatalogue("thigh_circumference",
-                            alongAxis("gluteal_furrow_right", "thigh_axis_bottom_right",
-                                      "thigh_axis_top_right", Segment::ThighRight)));
+  CircumferenceDefinition thigh = std::get<CircumferenceDefinition>(
+      alongAxis("gluteal_furrow_right", "thigh_axis_bottom_right", "thigh_axis_top_right", Segment::ThighRight));
+  thigh.part = segmentCount; // thighGirthPartName, after the segments (defineParts)
+  m.push_back(fromCatalogue("thigh_circumference", thigh));
   m.push_back(fromCatalogue("calf_circumference", horizontal("calf_right", Segment::LowerLegRight)));
   m.push_back(fromCatalogue("biceps_circumference",
                             alongAxis("biceps_point_right", "radiale_right", "acromion_right",

@@ -25,7 +25,7 @@ namespace {
 //    part ends, so the torso's slice there is open (front and back halves);
 //  - thigh: the plane normal to the thigh axis at the gluteal furrow reaches the thigh's upper
 //    boundary (just above the crotch) on its medial side on some subjects.
-const std::set<std::string> notYetOneLoop{"chest_circumference", "thigh_circumference"};
+const std::set<std::string> notYetOneLoop{"chest_circumference"};
 
 // The slice of each circumference's part on `vertices`: "" when it is one closed chain, else
 // what it is. set: in, the measurement set; topology: in, of its faces; vertices: in.
