@@ -21,10 +21,9 @@ using namespace mensura::synth;
 namespace {
 
 // Circumferences known not to be one loop on every subject yet, and why:
-//  - chest: on broad subjects the level of the chest point meets the armpit, where the torso
-//    part ends, so the torso's slice there is open (front and back halves);
-//  - thigh: the plane normal to the thigh axis at the gluteal furrow reaches the thigh's upper
-//    boundary (just above the crotch) on its medial side on some subjects.
+//  - chest: on a quarter of the subjects the level of the chest point meets the armpit, where
+//    the torso part ends, so the torso's slice there is open (front and back halves, or one
+//    side missing); the whole mesh's slice there runs around an arm too.
 const std::set<std::string> notYetOneLoop{"chest_circumference"};
 
 // The slice of each circumference's part on `vertices`: "" when it is one closed chain, else
