@@ -11,9 +11,8 @@ using namespace mensura::render;
 
 namespace {
 Image solid(int w, int h, Rgb c) {
-  Image image{w, h, {}};
-  for (int i = 0; i < w * h; ++i)
-    image.rgb.insert(image.rgb.end(), c.begin(), c.end());
+  Image image{w, h, std::vector<unsigned char>(3 * std::size_t(w) * std::size_t(h))};
+  for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = c[i % 3];
   return image;
 }
 } // namespace

@@ -60,7 +60,7 @@ inline TrainingSet testPopulation(int subjects = 30, unsigned seed = 7) {
     const double height = 1.0 + 0.05 * n(rng), girth = 1.0 + 0.08 * n(rng);
     const double belly = 0.06 * n(rng), taper = 0.08 * n(rng), flat = 0.06 * n(rng);
     TrainingSubject subject;
-    subject.id = "s" + std::to_string(s + 1);
+    subject.id = std::string("s").append(std::to_string(s + 1)); // "s" + ...: a GCC 12 -Wrestrict false positive
     subject.vertices = set.templateMesh.vertices;
     for (Eigen::Index i = 0; i < subject.vertices.rows(); ++i) {
       auto v = subject.vertices.row(i);
