@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the README's picture of the designer, docs/images/designer.png: the whole window
-# (sliders, error table, the body with the signed-distance-to-the-mean colour map) on the
-# built-in population, captured by the designer itself under a virtual X display.
+# (sliders, error table, a tall and broad design with the signed-distance-to-the-mean colour
+# map) on the built-in population, captured by the designer itself under a virtual X display.
 #
 #   tools/readme-screenshot.sh [build-dir] [out.png]   defaults: build/release, docs/images/designer.png
 set -euo pipefail
@@ -19,6 +19,6 @@ trap 'rm -rf "$home"' EXIT
 cache=${XDG_CACHE_HOME:-$HOME/.cache}
 HOME=$home XDG_CONFIG_HOME=$home/.config XDG_CACHE_HOME=$cache \
   xvfb-run -a -s "-screen 0 1600x1000x24" \
-  "$build/app/mensura/mensura" --size 1400x860 --colors mean --unit cm \
+  "$build/app/mensura/mensura" --size 1400x860 --design resources/designs/tall-broad.json --colors mean --unit cm \
   --window-screenshot "$out" --quit
 file "$out"
