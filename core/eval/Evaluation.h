@@ -5,6 +5,7 @@
 // do not depend on the thread count: each (input, method) has its own slot and every random
 // draw comes from the seed.
 
+#include "core/common/ParallelFor.h"
 #include "core/eval/EvaluationResult.h"
 #include "core/eval/SharedGplvm.h"
 #include "core/population/TrainingSet.h"
@@ -63,8 +64,6 @@ std::shared_ptr<const SgplvmBodyPredictor> trainSgplvm(std::shared_ptr<const Mod
                                                        double varianceShare);
 // A seed for one purpose ("close", "meas", ...) derived from the run's seed.
 std::uint64_t derivedSeed(std::uint64_t seed, const std::string& purpose);
-// Runs work(i) for i in [0, count) on `threads` threads (0: one per core); rethrows the first
-// failure (by index) after all have finished.
-void parallelFor(int count, int threads, const std::function<void(int)>& work);
+using mensura::parallelFor; // core/common/ParallelFor.h
 
 } // namespace mensura::eval

@@ -1,2 +1,3 @@
 mensura_add_test(InputErrorTest SOURCES InputErrorTest.cpp)
 mensura_add_test(CancellationTest SOURCES CancellationTest.cpp)
+mensura_add_test(ParallelForTest SOURCES ParallelForTest.cpp)
