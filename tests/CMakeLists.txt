@@ -21,6 +21,9 @@ function(mensura_add_test name)
   if(ARG_GUI)
     add_test(NAME ${name}
       COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:${name}>)
+    # Two `xvfb-run -a` starting together can pick the same free display and one aborts
+    # ("bad X server connection"), so the GUI tests take turns.
+    set_tests_properties(${name} PROPERTIES RESOURCE_LOCK xvfb)
   else()
     add_test(NAME ${name} COMMAND ${name})
   endif()
