@@ -1,5 +1,5 @@
 # Tests of app/: they run the real binaries (MENSURA_CLI), so build those first.
-mensura_add_test(MeasureCommandTest SOURCES MeasureCommandTest.cpp)
+mensura_add_test(MeasureCommandTest SOURCES MeasureCommandTest.cpp CliRun.h)
 add_dependencies(MeasureCommandTest mensura-cli)
 mensura_add_test(PredictCommandTest SOURCES PredictCommandTest.cpp)
 add_dependencies(PredictCommandTest mensura-cli)

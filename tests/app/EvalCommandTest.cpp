@@ -5,9 +5,9 @@
 #include "core/io/Json.h"
 #include "core/io/TrainingSetFile.h"
 #include "tests/core/model/ToyPopulation.h"
+#include "tests/app/CliRun.h"
 
 #include <QFile>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -15,22 +15,10 @@ using namespace mensura;
 
 namespace {
 
-struct Run {
-  int exitCode = -1;
-  QString out;
-  QString err;
-};
+using Run = mensura::test::CliRun;
 
 Run cli(const QStringList& arguments) {
-  QProcess process;
-  process.start(MENSURA_CLI, QStringList{"eval"} + arguments);
-  if (!process.waitForFinished(120000)) {
-    process.kill();
-    return {};
-  }
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-          QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
+  return mensura::test::runCli(QStringList{"eval"} + arguments, 120000);
 }
 
 } // namespace

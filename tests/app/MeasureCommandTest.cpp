@@ -3,8 +3,8 @@
 #include "core/io/Json.h"
 #include "core/io/MeshFile.h"
 #include "tests/core/io/CylinderSet.h"
+#include "tests/app/CliRun.h"
 
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -18,22 +18,10 @@ namespace {
 
 const QString setDir = QString(MENSURA_TEST_DATA_DIR) + "/sets/cylinders";
 
-struct Run {
-  int exitCode = -1;
-  QString out;
-  QString err;
-};
+using Run = mensura::test::CliRun;
 
 Run cli(const QStringList& arguments) {
-  QProcess process;
-  process.start(MENSURA_CLI, QStringList{"measure"} + arguments);
-  if (!process.waitForFinished(60000)) {
-    process.kill();
-    return {};
-  }
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-          QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
+  return mensura::test::runCli(QStringList{"measure"} + arguments);
 }
 
 // The measurements of `--json` output, in printed order.

@@ -4,9 +4,9 @@
 // model from another format version, each naming the file, with a non-zero exit.
 #include "core/io/Json.h"
 #include "core/io/MeshFile.h"
+#include "tests/app/CliRun.h"
 
 #include <QFile>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -18,22 +18,10 @@ namespace {
 
 const QString setDir = QString(MENSURA_TEST_DATA_DIR) + "/sets/cylinders";
 
-struct Run {
-  int exitCode = -1;
-  QString out;
-  QString err;
-};
+using Run = mensura::test::CliRun;
 
 Run cli(const QStringList& arguments) {
-  QProcess process;
-  process.start(MENSURA_CLI, arguments);
-  if (!process.waitForFinished(60000)) {
-    process.kill();
-    return {};
-  }
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-          QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
+  return mensura::test::runCli(arguments);
 }
 
 void checkOneLineError(const Run& run, const QString& file, const QString& needle) {
