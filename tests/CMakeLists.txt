@@ -24,6 +24,12 @@ function(mensura_add_test name)
     # Two `xvfb-run -a` starting together can pick the same free display and one aborts
     # ("bad X server connection"), so the GUI tests take turns.
     set_tests_properties(${name} PROPERTIES RESOURCE_LOCK xvfb)
+    # Under ASan, Mesa's llvmpipe driver is unloaded before LeakSanitizer reports, so its
+    # allocations show as "<unknown module>" and no suppression can name them: leak checking
+    # is off for the tests that open a window (it stays on for all the others).
+    if(MENSURA_SANITIZE)
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    endif()
   else()
     add_test(NAME ${name} COMMAND ${name})
   endif()

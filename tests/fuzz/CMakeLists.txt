@@ -90,5 +90,7 @@ if(COMMAND mensura_add_test AND MENSURA_SANITIZE)
   add_executable(leak-canary LeakCanary.cpp)
   add_test(NAME LeakCheckIsOn COMMAND leak-canary)
   set_tests_properties(LeakCheckIsOn PROPERTIES
-    PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks.*4321 byte")
+    PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks.*4321 byte"
+    # An abort is a failure to CTest whatever the output says; exit with LSan's code instead.
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
 endif()
