@@ -1,5 +1,7 @@
 #include "render/Charts.h"
 
+#include "render/Snapshot.h"
+
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
@@ -57,24 +59,7 @@ Image draw(vtkContextView& view, int width, int height) {
   window->SetMultiSamples(8);
   view.GetRenderer()->SetBackground(1.0, 1.0, 1.0);
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkImageData* data = grab->GetOutput();
-  int dims[3];
-  data->GetDimensions(dims);
-  Image image;
-  image.width = dims[0];
-  image.height = dims[1];
-  image.rgb.resize(3 * std::size_t(dims[0]) * std::size_t(dims[1]));
-  const auto* source = static_cast<const unsigned char*>(data->GetScalarPointer());
-  const auto row = 3 * std::size_t(dims[0]);
-  for (int y = 0; y < dims[1]; ++y) // VTK's rows start at the bottom
-    std::memcpy(image.rgb.data() + row * std::size_t(y),
-                source + row * std::size_t(dims[1] - 1 - y), row);
-  return image;
+  return grabImage(*window);
 }
 
 bool keep(double v, bool logScale) {

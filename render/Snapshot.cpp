@@ -15,17 +15,9 @@
 
 namespace mensura::render {
 
-Image renderImage(BodyScene& scene, int width, int height) {
-  if (width <= 0 || height <= 0) throw std::invalid_argument("the picture size must be positive");
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(width, height);
-  window->SetMultiSamples(8);
-  scene.attachTo(*window);
-  window->Render();
-
+Image grabImage(vtkRenderWindow& window) {
   vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
+  grab->SetInput(&window);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
@@ -42,6 +34,19 @@ Image renderImage(BodyScene& scene, int width, int height) {
   for (int y = 0; y < dims[1]; ++y) // VTK's rows start at the bottom
     std::memcpy(image.rgb.data() + row * static_cast<std::size_t>(y),
                 source + row * static_cast<std::size_t>(dims[1] - 1 - y), row);
+  return image;
+}
+
+Image renderImage(BodyScene& scene, int width, int height) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("the picture size must be positive");
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  window->SetMultiSamples(8);
+  scene.attachTo(*window);
+  window->Render();
+
+  Image image = grabImage(*window);
   scene.detachFrom(*window);
   return image;
 }

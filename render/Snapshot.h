@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+class vtkRenderWindow;
+
 namespace mensura::render {
 
 // 8-bit RGB, row 0 at the top.
@@ -28,6 +30,8 @@ struct Image {
 // Renders `scene` as it is (camera included) into a width x height picture.
 // Throws std::runtime_error when no OpenGL context can be made (no X display).
 Image renderImage(BodyScene& scene, int width, int height);
+// What `window` last rendered (its back buffer), as an Image. window: in, already rendered.
+Image grabImage(vtkRenderWindow& window);
 
 // Lays `tiles` out left to right, `columns` to a row, on `background`; tiles may differ in size
 // (each cell is as large as the largest tile).
