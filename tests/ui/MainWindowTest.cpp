@@ -140,11 +140,11 @@ private slots:
     QCOMPARE(after.requested - before.requested, 50);
     qInfo("50 moves: %d started, %d completed, %d cancelled", after.started - before.started,
           after.completed - before.completed, after.cancelled - before.cancelled);
-    // Without coalescing all 50 would run. A job on the test model takes a few ms, so one
+    // Without coalescing all 50 would complete. A job on the test model takes a few ms, so one
     // completes whenever the GUI thread is descheduled that long between two moves (2 to 4 on
-    // a loaded 2-core machine): "a few" is bounded at a fifth of the moves.
-    QVERIFY2(after.started - before.started <= 10,
-             qPrintable(QString("%1 predictions started").arg(after.started - before.started)));
+    // a loaded 2-core machine): "a few" is bounded at a fifth of the moves. How many start
+    // depends on the machine's speed (on an idle one up to 18, most of them cancelled at once),
+    // so only completions are bounded.
     QVERIFY2(after.completed - before.completed <= 10,
              qPrintable(QString("%1 predictions completed").arg(after.completed - before.completed)));
     const double last = *session().targets()[std::size_t(stature_)];
