@@ -123,8 +123,8 @@ SegmentShape torso(const ShapeFeatures& features) {
       {838, 150, 84, 96, 0, -10, 0.15},   {866, 158, 94, 104, 0, -10, 0.2},
       {930, 156, 102, 100, 0, -6, 0.2},   {1000, 158, 116, 104, 0, -4, 0.15},
       {1050, 150, 114, 102, 0, -6, 0.15}, {1100, 146, 110, 102, 0, -9, 0.25},
-      {1175, 150, 118, 112, 0, -12, 0.4}, {1232, 150, 126, 122, 0, -14, 0.5},
-      {1290, 146, 118, 122, 0, -17, 0.5}, {1340, 150, 100, 116, 0, -21, 0.4},
+      {1175, 150, 118, 112, 0, -12, 0.35}, {1232, 150, 126, 122, 0, -14, 0.35},
+      {1290, 132, 118, 122, 0, -17, 0.35}, {1340, 142, 100, 116, 0, -21, 0.35},
       {1390, 132, 76, 100, 0, -26, 0.2},  {1430, 88, 56, 76, 0, -30, 0.1},
       {1470, 56, 44, 56, 0, -32, 0},      {1490, 46, 40, 48, 0, -32, 0}};
   seg.core = makeSection(Frame{}, rows);
@@ -135,12 +135,12 @@ SegmentShape torso(const ShapeFeatures& features) {
     add(seg, ellipsoid({side * 60, 866, -66}, {74, 86, 68}, rotationZ(side * deg(-10))), 28.0);
   // Pectoral / chest volume and the lower belly.
   for (double side : {1.0, -1.0})
-    add(seg, ellipsoid({side * 70, 1250, 45}, {75, 55, 62}, rotationZ(side * deg(12))), 24.0);
+    add(seg, ellipsoid({side * 68, 1250, 45}, {70, 55, 62}, rotationZ(side * deg(12))), 24.0);
   add(seg, ellipsoid({0, 975, 30}, {110, 85, 68}), 40.0);
   // Shoulder girdle: trapezius slope from the neck to the acromion, and the shoulder blades.
   for (double side : {1.0, -1.0}) {
     add(seg, cone({side * 46, 1425, -34}, 38, {side * 180, 1370, -24}, 24), 30.0);
-    add(seg, ellipsoid({side * 82, 1310, -72}, {62, 80, 45}, rotationZ(side * deg(-15))), 30.0);
+    add(seg, ellipsoid({side * 78, 1310, -72}, {56, 80, 45}, rotationZ(side * deg(-15))), 30.0);
   }
   // Morph volumes: breasts, lower belly, fuller buttocks, larger pectorals.
   if (features.bust > 0)

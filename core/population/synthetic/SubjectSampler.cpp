@@ -60,6 +60,15 @@ BodyTargets SubjectSampler::targetsFor(Sex sex, const Eigen::VectorXd& scores) {
   t.chestAspect = value("chestbreadth") / value("chestdepth") / meanRatio("chestbreadth", "chestdepth");
   t.waistAspect = value("waistbreadth") / value("waistdepth") / meanRatio("waistbreadth", "waistdepth");
   t.buttockAspect = value("hipbreadth") / value("buttockdepth") / meanRatio("hipbreadth", "buttockdepth");
+  // The chest girth is taken at chest height, horizontally, and must pass below the armpits,
+  // which lie about 110 mm (men) and 95 mm (women) below the acromion with an SD of only 12 mm
+  // (ANSUR II axillaheight). Chest height itself varies more: below ANSUR's 1st percentile of
+  // acromion - chest (103 mm men, 110 mm women) its plane would run through the armpit, so it
+  // is kept at least 6.4 % of stature (about 112 / 104 mm) below the acromion. On the ANSUR II
+  // rows that lowers it for 2.6 % of the men and 0.3 % of the women, by a median 4-5 mm.
+  const double acromion = t.values.at("acromialheight");
+  double& chest = t.values.at("chestheight");
+  chest = std::min(chest, acromion - 0.064 * t.values.at("stature"));
   for (const char* c : {"chestbreadth", "chestdepth", "waistbreadth", "waistdepth", "hipbreadth",
                         "buttockdepth", "sleeveoutseam"})
     t.values.erase(c);

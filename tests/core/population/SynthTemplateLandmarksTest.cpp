@@ -5,12 +5,14 @@
 #include "core/population/synthetic/SyntheticPopulation.h"
 
 #include "core/measure/Circumference.h"
+#include "core/measure/Measurer.h"
 #include "core/measure/PlaneSlice.h"
 #include "core/mesh/MeshTopology.h"
 #include "core/population/synthetic/BodyTemplate.h"
 
 #include <QtTest>
 
+#include <cmath>
 #include <memory>
 #include <set>
 #include <string>
@@ -20,11 +22,9 @@ using namespace mensura::synth;
 
 namespace {
 
-// Circumferences known not to be one loop on every subject yet, and why:
-//  - chest: on a quarter of the subjects the level of the chest point meets the armpit, where
-//    the torso part ends, so the torso's slice there is open (front and back halves, or one
-//    side missing); the whole mesh's slice there runs around an arm too.
-const std::set<std::string> notYetOneLoop{"chest_circumference"};
+// Circumferences known not to be one loop on every subject yet (none now; the chest was,
+// until the template's armpits were raised above its level).
+const std::set<std::string> notYetOneLoop{};
 
 // The slice of each circumference's part on `vertices`: "" when it is one closed chain, else
 // what it is. set: in, the measurement set; topology: in, of its faces; vertices: in.
@@ -42,6 +42,24 @@ std::string sliceProblems(const MeasurementSet& set, const MeshTopology& topolog
                 (chains.empty() || !chains.front().closed ? ", open" : "") + ";";
   }
   return problems;
+}
+
+// The +-3 SD bodies of SynthPopulationTest: lengths and girths at opposite or equal extremes.
+std::vector<std::pair<std::string, Eigen::VectorXd>> extremeScores() {
+  const auto& columns = ansurStatisticsColumns();
+  const auto isGirth = [](const std::string& c) {
+    return c.find("circumference") != std::string::npos || c.find("breadth") != std::string::npos ||
+           c.find("depth") != std::string::npos;
+  };
+  std::vector<std::pair<std::string, Eigen::VectorXd>> out;
+  for (const auto& [name, length, girth] :
+       {std::tuple{"short and heavy", -3.0, 3.0}, std::tuple{"tall and slender", 3.0, -3.0},
+        std::tuple{"large", 3.0, 3.0}, std::tuple{"small", -3.0, -3.0}}) {
+    Eigen::VectorXd z(Eigen::Index(columns.size()));
+    for (std::size_t c = 0; c < columns.size(); ++c) z[Eigen::Index(c)] = isGirth(columns[c]) ? girth : length;
+    out.emplace_back(name, z);
+  }
+  return out;
 }
 
 } // namespace
@@ -74,6 +92,56 @@ private slots:
     const TrainingSet set = generateSyntheticPopulation(options);
     for (const TrainingSubject& s : set.subjects)
       problems += sliceProblems(set.measurementSet, topology, s.vertices, s.id);
+    QVERIFY2(problems.empty(), problems.c_str());
+  }
+
+  void chestGirthIsOneTorsoLoopClearOfTheArms() {
+    // The chest girth's horizontal plane (at ANSUR's chest height, a few cm below the armpit)
+    // must cut the torso in one closed loop and pass under the armpits: the whole body's slice
+    // there is three loops, torso and two arms, and the girth is the one asked for. Sampled
+    // subjects of both sexes and the +-3 SD extremes.
+    const auto t = sharedBodyTemplate(Resolution::Low);
+    const BodyFitter fitter(*t);
+    const Measurer measurer(t->mesh.faces, t->measurementSet);
+    const MeshTopology topology(t->mesh.faces, t->mesh.vertexCount());
+    const int chest = t->measurementSet.indexOf("chest_circumference");
+    const auto& definition = std::get<CircumferenceDefinition>(t->measurementSet.measurements[std::size_t(chest)].shape);
+    QCOMPARE(t->measurementSet.parts[std::size_t(definition.part)].name, std::string("torso"));
+    const SliceDomain torso(topology, t->measurementSet.parts[std::size_t(definition.part)].faces);
+    std::vector<int> all(std::size_t(t->mesh.faceCount()));
+    for (int f = 0; f < t->mesh.faceCount(); ++f) all[std::size_t(f)] = f;
+    const SliceDomain body(topology, all);
+    const VertexPlane plane{definition.point, definition.normal, definition.normalAxis};
+
+    struct Case {
+      std::string name;
+      BodyTargets targets;
+      double tolerance; // relative, of the chest girth against its target
+    };
+    std::vector<Case> cases;
+    const SubjectSampler sampler(2);
+    for (int i = 0; i < 50; ++i) {
+      const Sex sex = i % 2 ? Sex::Male : Sex::Female;
+      cases.push_back({"subject " + std::to_string(i), sampler.subject(i, sex).targets, 0.01});
+    }
+    for (Sex sex : {Sex::Female, Sex::Male})
+      for (const auto& [name, scores] : extremeScores())
+        cases.push_back({std::string(makehuman::toString(sex)) + " " + name,
+                         SubjectSampler::targetsFor(sex, scores), 0.03});
+    std::string problems;
+    for (const Case& c : cases) {
+      const Vertices v = fitter.fit(c.targets);
+      const std::vector<SliceChain> loops = slicePlane(torso, v, plane.on(v));
+      if (loops.size() != 1 || !loops.front().closed)
+        problems += " " + c.name + ": torso slice of " + std::to_string(loops.size()) + " chain(s)" +
+                    (loops.empty() || !loops.front().closed ? ", open" : "") + ";";
+      const std::vector<SliceChain> whole = slicePlane(body, v, plane.on(v));
+      if (whole.size() != 3) problems += " " + c.name + ": body slice of " + std::to_string(whole.size()) + " chains;";
+      const double target = c.targets.values.at("chestcircumference");
+      const double value = measurer.measure(chest, v);
+      if (!(std::abs(value / target - 1.0) <= c.tolerance))
+        problems += " " + c.name + ": chest " + std::to_string(value) + " mm for " + std::to_string(target) + ";";
+    }
     QVERIFY2(problems.empty(), problems.c_str());
   }
 };
