@@ -110,6 +110,21 @@ std::vector<VertexWeights> segmentWeights(const BodyShape& shape, const Triangle
     }
     w.swap(next);
   }
+  // Between the legs the thighs hand over to the torso: a thigh's weight fades to nothing at the
+  // midline. Otherwise the crotch followed the thigh on its side (half its weight on the
+  // template), rose and shifted as that thigh grew, and the torso's crotch anchor had to run
+  // far from the crotch height to bring it back, squeezing the buttocks' station above it.
+  // Mirrored thigh maps also disagree in x at the midline, which the fade hides.
+  constexpr double midlineFade = 40.0; // mm from the midline at which a thigh has full weight
+  for (int v = 0; v < n; ++v) {
+    const double t = std::clamp(std::abs(mesh.vertices(v, 0)) / midlineFade, 0.0, 1.0);
+    const double keep = t * t * (3.0 - 2.0 * t);
+    for (Segment thigh : {Segment::ThighLeft, Segment::ThighRight}) {
+      double& wt = w[std::size_t(v)][std::size_t(index(thigh))];
+      w[std::size_t(v)][std::size_t(index(Segment::Torso))] += (1.0 - keep) * wt;
+      wt *= keep;
+    }
+  }
   std::vector<VertexWeights> out(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) {
     auto& ws = w[std::size_t(v)];
