@@ -6,6 +6,24 @@ set(MENSURA_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 # ../shared/data beside the checkout: MakeHuman and ANSUR II. Tests skip with a message if absent.
 get_filename_component(MENSURA_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
+# Under ASan, Mesa unloads its llvmpipe driver (swrast_dri.so) when the last GL context goes,
+# before LeakSanitizer scans: the driver's globals are unmapped, so memory they still point to
+# is reported as leaked from "<unknown module>", which no suppression can name. Preloading the
+# driver keeps it mapped to the end, and those reports vanish (libasan must come first in
+# LD_PRELOAD). Where the driver is not found, the window tests run without leak checking.
+set(MENSURA_GUI_TEST_PRELOAD "")
+if(MENSURA_SANITIZE)
+  find_file(MENSURA_MESA_SWRAST swrast_dri.so
+    PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE MENSURA_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(MENSURA_MESA_SWRAST AND EXISTS "${MENSURA_LIBASAN}")
+    set(MENSURA_GUI_TEST_PRELOAD env "LD_PRELOAD=${MENSURA_LIBASAN}:${MENSURA_MESA_SWRAST}")
+  else()
+    message(STATUS "Mesa's swrast_dri.so or libasan.so not found: window tests run without leak checking")
+  endif()
+endif()
+
 # mensura_add_test(<name> SOURCES <files...> [LIBRARIES <libs...>] [LABELS <labels...>] [GUI])
 function(mensura_add_test name)
   cmake_parse_arguments(ARG "GUI" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
@@ -20,14 +38,11 @@ function(mensura_add_test name)
     MENSURA_CLI="$<TARGET_FILE:mensura-cli>")
   if(ARG_GUI)
     add_test(NAME ${name}
-      COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:${name}>)
+      COMMAND xvfb-run -a -s "-screen 0 1280x800x24" ${MENSURA_GUI_TEST_PRELOAD} $<TARGET_FILE:${name}>)
     # Two `xvfb-run -a` starting together can pick the same free display and one aborts
     # ("bad X server connection"), so the GUI tests take turns.
     set_tests_properties(${name} PROPERTIES RESOURCE_LOCK xvfb)
-    # Under ASan, Mesa's llvmpipe driver is unloaded before LeakSanitizer reports, so its
-    # allocations show as "<unknown module>" and no suppression can name them: leak checking
-    # is off for the tests that open a window (it stays on for all the others).
-    if(MENSURA_SANITIZE)
+    if(MENSURA_SANITIZE AND NOT MENSURA_GUI_TEST_PRELOAD)
       set_tests_properties(${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
     endif()
   else()

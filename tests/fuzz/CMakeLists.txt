@@ -93,4 +93,14 @@ if(COMMAND mensura_add_test AND MENSURA_SANITIZE)
     PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks.*4321 byte"
     # An abort is a failure to CTest whatever the output says; exit with LSan's code instead.
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
+  # The same through the window tests' command line (xvfb-run, Mesa preloaded before libasan's
+  # scan): their leak checking is on too.
+  if(MENSURA_GUI_TEST_PRELOAD)
+    add_test(NAME LeakCheckIsOnInWindowTests
+      COMMAND xvfb-run -a ${MENSURA_GUI_TEST_PRELOAD} $<TARGET_FILE:leak-canary>)
+    set_tests_properties(LeakCheckIsOnInWindowTests PROPERTIES
+      PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks.*4321 byte"
+      RESOURCE_LOCK xvfb
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
+  endif()
 endif()
