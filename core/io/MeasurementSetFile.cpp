@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace mensura {
@@ -62,6 +63,9 @@ Eigen::Vector3d unitVector(const JsonNode& node) {
   const Eigen::Vector3d v(xyz[0].asNumber(), xyz[1].asNumber(), xyz[2].asNumber());
   const double length = v.norm();
   if (!(length > 1e-12) || !std::isfinite(length)) node.fail("must be a non-zero vector");
+  // Dividing a unit vector by its norm again can move it by an ulp, so a file would change at
+  // every save and load (the model fuzzer found it); a vector already unit is kept as written.
+  if (std::abs(length - 1.0) <= 8 * std::numeric_limits<double>::epsilon()) return v;
   return v / length;
 }
 

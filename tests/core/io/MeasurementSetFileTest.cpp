@@ -136,6 +136,21 @@ private slots:
     QVERIFY(text.find("\"normal_along\": [\"heel\", \"crown\"]") != std::string::npos);
   }
 
+  void aSavedNormalReadsBackBitForBit() {
+    // (0, 1, 3) / sqrt(10) divided by its norm again moves by an ulp: 0.31622776601683794
+    // became 0.316227766016838, so each save and load changed the file.
+    const std::string text = withMeasurement(
+        R"({"name": "w", "kind": "circumference", "point": "crown", "normal": [0, 1, 3]})");
+    const MeasurementSet once = parseMeasurementSet(parseJson(text, "m.json"), smallTemplate);
+    const std::string written = writeJson(measurementSetToJson(once));
+    const MeasurementSet twice = parseMeasurementSet(parseJson(written, "m.json"), smallTemplate);
+    QCOMPARE(writeJson(measurementSetToJson(twice)), written);
+    const Eigen::Vector3d normal =
+        std::get<CircumferenceDefinition>(once.measurements[0].shape).normal;
+    QCOMPARE(normal.norm(), 1.0);
+    QVERIFY(std::abs(normal.z() - 3 / std::sqrt(10.0)) < 1e-15);
+  }
+
   void writesUnnamedVerticesAsIndices() {
     MeasurementSet set;
     set.landmarks["a"] = 3;
