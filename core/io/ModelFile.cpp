@@ -267,8 +267,10 @@ private:
   void checkChecksum(std::uint64_t total) {
     source_.seek(0);
     uLong crc = crc32_z(0L, Z_NULL, 0);
-    std::vector<char> buffer(1 << 20);
     std::uint64_t left = total - trailerBytes;
+    // At most 1 MB at a time, and no more than the file holds: allocating and zeroing 1 MB
+    // for every small model was most of the model fuzzer's time (100 inputs/s).
+    std::vector<char> buffer(static_cast<std::size_t>(std::min<std::uint64_t>(left, 1 << 20)));
     while (left > 0) {
       const auto chunk = static_cast<std::size_t>(std::min<std::uint64_t>(left, buffer.size()));
       source_.read(buffer.data(), chunk);
