@@ -499,8 +499,18 @@ double BodyFitter::correct(Parameters& p, const BodyTargets& targets, const Vert
     double& x = ds[i].parameter(p);
     const double limit = ds[i].multiplicative ? 0.2 : 60.0;
     const double s = std::clamp(step[Eigen::Index(i)], -limit, limit);
-    x = ds[i].multiplicative ? x * std::exp(s) : x + s;
+    // Factors stay within 0.25-2 of the template (a -3 SD woman's neck needs 0.4, a +3 SD
+    // man's waist 1.5): a measurement the pose cannot reach must not grow its section without
+    // bound (a short heavy man's neck grew to 15 times the template's, a disc).
+    x = ds[i].multiplicative ? std::clamp(x * std::exp(s), 0.25, 2.0) : x + s;
   }
+  // The torso's height anchors in the order pose() keeps them, so that a height the body
+  // cannot reach leaves its anchor at the limit instead of running off (the buttock height's
+  // ran to -3000 mm while the crotch still followed a thigh).
+  const double templateGap[] = {0.0, g.buttock - g.crotch, g.waist - g.buttock, g.chest - g.waist,
+                                g.acromion - g.chest, g.cervicale - g.acromion};
+  double* anchors[] = {&p.crotch, &p.buttock, &p.waist, &p.chest, &p.acromion, &p.cervicale};
+  for (int i = 1; i < 6; ++i) *anchors[i] = std::max(*anchors[i], *anchors[i - 1] + 0.3 * templateGap[i]);
   // Proportions by plain ratios: head breadth over length, and torso breadth over depth at the
   // three girth stations.
   const auto ratioOf = [&](const char* column, const char* name) {

@@ -155,8 +155,16 @@ private slots:
       requireSoundBody(s.vertices, set.templateMesh.faces, t->faceSegment, s.id);
   }
 
+  void extremesWithinThreeSdAreSound_data() {
+    QTest::addColumn<int>("resolution");
+    QTest::newRow("low") << int(Resolution::Low);
+    // The medium template is the GUI's: its mesh differs, and a short heavy man's fit once
+    // diverged there only (the neck grew to twice its size, and a jaw fold intersected).
+    QTest::newRow("medium") << int(Resolution::Medium);
+  }
   void extremesWithinThreeSdAreSound() {
-    const auto t = sharedBodyTemplate(testResolution);
+    QFETCH(int, resolution);
+    const auto t = sharedBodyTemplate(Resolution(resolution));
     const BodyFitter fitter(*t);
     const Measurer measurer(t->mesh.faces, t->measurementSet);
     for (Sex sex : {Sex::Female, Sex::Male})
@@ -166,9 +174,13 @@ private slots:
         const BodyTargets targets = SubjectSampler::targetsFor(sex, scores);
         const Vertices v = fitter.fit(targets, &report);
         requireSoundBody(v, t->mesh.faces, t->faceSegment, what);
-        // And it is the body asked for: stature within 1%.
+        // And it is the body asked for: stature within 1%, and every fitted target within 1%
+        // (the fit converged, no parameter ran off against a target the pose cannot reach).
         const double stature = measurer.measure(t->measurementSet.indexOf("stature"), v);
         QVERIFY2(std::abs(stature / targets.values.at("stature") - 1.0) < 0.01, what.c_str());
+        QVERIFY2(report.worstRelativeError < 0.01,
+                 (what + ": " + report.worstMeasurement + " off by " +
+                  std::to_string(100 * report.worstRelativeError) + " %").c_str());
       }
   }
 
