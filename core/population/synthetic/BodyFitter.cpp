@@ -502,7 +502,7 @@ double BodyFitter::correct(Parameters& p, const BodyTargets& targets, const Vert
     // Factors stay within 0.25-2 of the template (a -3 SD woman's neck needs 0.4, a +3 SD
     // man's waist 1.5): a measurement the pose cannot reach must not grow its section without
     // bound (a short heavy man's neck grew to 15 times the template's, a disc).
-    x = ds[i].multiplicative ? std::clamp(x * std::exp(s), 0.25, 2.0) : x + s;
+    x = ds[i].multiplicative ? std::clamp(x * std::exp(s), 0.1, 2.0) : x + s;
   }
   // The torso's height anchors in the order pose() keeps them, so that a height the body
   // cannot reach leaves its anchor at the limit instead of running off (the buttock height's

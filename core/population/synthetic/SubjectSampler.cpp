@@ -69,6 +69,13 @@ BodyTargets SubjectSampler::targetsFor(Sex sex, const Eigen::VectorXd& scores) {
   const double acromion = t.values.at("acromialheight");
   double& chest = t.values.at("chestheight");
   chest = std::min(chest, acromion - 0.064 * t.values.at("stature"));
+  // Buttock height is the level of the buttocks' furthest protrusion, which on 1 man in 20
+  // in ANSUR II is within 8 mm of the crotch (on 1 in 100 below it). The template's buttock
+  // station cannot come closer to its crotch than 30 % of their distance (BodyFitter keeps the
+  // torso's anchors in order), so it is kept 1.5 % of stature above the crotch: on the ANSUR
+  // rows that raises it for 24 % of the men and 5 % of the women, by a median 9 / 6 mm.
+  double& buttock = t.values.at("buttockheight");
+  buttock = std::max(buttock, t.values.at("crotchheight") + 0.015 * t.values.at("stature"));
   for (const char* c : {"chestbreadth", "chestdepth", "waistbreadth", "waistdepth", "hipbreadth",
                         "buttockdepth", "sleeveoutseam"})
     t.values.erase(c);

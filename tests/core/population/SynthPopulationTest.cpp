@@ -238,6 +238,9 @@ private slots:
     options.resolution = testResolution;
     SyntheticReport report;
     const TrainingSet set = generateSyntheticPopulation(options, &report);
+    // Every subject is the body its sample asked for: each fitted target met within 1 %.
+    QVERIFY2(report.worstFitError < 0.01, (report.worstFitMeasurement + " off by " +
+                                           std::to_string(100 * report.worstFitError) + " %").c_str());
     const AnsurStatistics& ansur = embeddedAnsurStatistics(Sex(sex));
     const struct {
       const char *measurement, *column;
