@@ -499,9 +499,10 @@ double BodyFitter::correct(Parameters& p, const BodyTargets& targets, const Vert
     double& x = ds[i].parameter(p);
     const double limit = ds[i].multiplicative ? 0.2 : 60.0;
     const double s = std::clamp(step[Eigen::Index(i)], -limit, limit);
-    // Factors stay within 0.25-2 of the template (a -3 SD woman's neck needs 0.4, a +3 SD
-    // man's waist 1.5): a measurement the pose cannot reach must not grow its section without
-    // bound (a short heavy man's neck grew to 15 times the template's, a disc).
+    // Factors stay within 0.1-2 of the template (thin necks need 0.2, as the template's neck
+    // band takes in the trapezius' flare; a +3 SD man's waist 1.5): a measurement the pose
+    // cannot reach must not grow its section without bound (a short heavy man's neck grew to
+    // 15 times the template's, a disc).
     x = ds[i].multiplicative ? std::clamp(x * std::exp(s), 0.1, 2.0) : x + s;
   }
   // The torso's height anchors in the order pose() keeps them, so that a height the body
