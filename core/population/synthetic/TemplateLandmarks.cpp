@@ -249,8 +249,8 @@ void defineLandmarks(BodyTemplate& t) {
   lm["cervicale"] = find.nearest(onCore(t, S::Neck, 0, 35, -neckB(35)), midline({S::Neck, S::Torso}), "cervicale");
   lm["infrathyroid"] = find.nearest(onCore(t, S::Neck, 0, 28, coreSlice(t, S::Neck, 28).frontDepth), // see defineParts
                                     midline({S::Neck}), "infrathyroid");
-  // The neck girth's normal runs from this one, low on the back of the neck, to the vertex of
-  // the head (defineMeasurements).
+  // The neck girth's normal is the template's line from this one, low on the back of the neck,
+  // to the vertex of the head (defineMeasurements).
   lm["neck_back_low"] = find.nearest(onCore(t, S::Neck, 0, 50, -neckB(50)), midline({S::Neck}), "neck back");
 
   // Trunk.
@@ -496,14 +496,18 @@ void defineMeasurements(BodyTemplate& t) {
   m.push_back(fromCatalogue("head_neck_length", euclid("vertex", "cervicale")));
   m.push_back(fromCatalogue("arm_length", euclid("acromion_right", "stylion_right")));
   m.push_back(fromCatalogue("head_circumference", head));
-  // The neck girth's plane is normal to the line from the low back of the neck to the vertex of
-  // the head, 10 degrees from the neck's axis. Two landmarks 80 mm apart on the back of the neck
-  // made a normal that tilted forward as a thick neck grew (the lower one follows the neck's
-  // section, the upper one the head): on a short heavy man the fitter's growing neck tilted it
-  // from 23 to 45 degrees, the plane left the neck band and the girth fell as the neck grew.
-  // Over 220 mm the same growth tilts it 4 times less; it still follows a leaning neck.
-  m.push_back(fromCatalogue("neck_circumference",
-                            alongAxis("infrathyroid", "neck_back_low", "vertex", Segment::Neck)));
+  // The neck girth's plane is normal to the template's line from the low back of the neck to
+  // the vertex of the head, 10 degrees from the neck's axis, on every body. A normal taken on
+  // each body from two landmarks tilted forward as a thick neck grew (the lower one follows the
+  // neck's section, the upper one the head): with two 80 mm apart on the back of the neck a
+  // short heavy man's growing neck tilted it from 23 to 45 degrees, with the vertex as the upper
+  // one a thick neck still tilted it enough that its girth fell as the neck grew, so the fit
+  // ran the neck to its limit. Fixed, the girth grows with the neck.
+  CircumferenceDefinition neck;
+  neck.point = L("infrathyroid");
+  neck.normal = (t.landmarkPosition("vertex") - t.landmarkPosition("neck_back_low")).normalized();
+  neck.part = part(Segment::Neck);
+  m.push_back(fromCatalogue("neck_circumference", neck));
   m.push_back(fromCatalogue("chest_circumference", horizontal("chest_point_right", Segment::Torso)));
   m.push_back(fromCatalogue("waist_circumference", horizontal("omphalion", Segment::Torso)));
   m.push_back(fromCatalogue("buttock_circumference", horizontal("buttock_point_right", Segment::Torso)));

@@ -68,20 +68,19 @@ class SynthTemplateLandmarksTest : public QObject {
   Q_OBJECT
 private slots:
   void neckPlaneNormalSpansTheNeck() {
-    // The neck girth's normal runs from a landmark low on the back of the neck to the top of
-    // the head: a few mm apart (both in the neck band) it tilted with the mesh noise by 10-25
-    // degrees, and 80 mm apart (both on the neck) it tilted forward as a thick neck grew.
+    // The neck girth's normal is fixed, the template's line from low on the back of the neck to
+    // the top of the head: a few mm apart (both in the neck band) two landmarks tilted it with
+    // the mesh noise by 10-25 degrees, and taken on each body it tilted forward as a thick neck
+    // grew. It must lie along the neck.
     for (Resolution r : {Resolution::Low, Resolution::Medium}) {
       const auto t = sharedBodyTemplate(r);
       const auto& neck = std::get<CircumferenceDefinition>(
           t->measurementSet.measurements[std::size_t(t->measurementSet.indexOf("neck_circumference"))].shape);
-      QVERIFY2(neck.normalAxis.has_value(), toString(r));
-      const Vec3 axis = t->mesh.vertices.row((*neck.normalAxis)[1]) - t->mesh.vertices.row((*neck.normalAxis)[0]);
-      QVERIFY2(axis.norm() > 150.0, toString(r));
+      QVERIFY2(!neck.normalAxis.has_value(), toString(r));
       // Within 12 degrees of the neck's own axis (base to top of the template's skeleton).
       const TemplateSkeleton& k = BodyShape::skeleton();
       const Vec3 along = (k.neckTop - k.neckBase).normalized();
-      const double degrees = std::acos(axis.normalized().dot(along)) * 180.0 / M_PI;
+      const double degrees = std::acos(neck.normal.normalized().dot(along)) * 180.0 / M_PI;
       qInfo("%s: neck normal %.1f degrees from the neck axis", toString(r), degrees);
       QVERIFY2(degrees < 12.0, toString(r));
     }
