@@ -1,2 +1,2 @@
 target_sources(mensura_core PRIVATE FeatureAnalysis.cpp MeasurementInference.cpp Roughness.cpp
-  ShapeSpace.cpp Training.cpp)
+  ScaledBasis.cpp ShapeSpace.cpp Training.cpp)

@@ -1,4 +1,5 @@
 mensura_add_test(ShapeSpaceTest SOURCES ShapeSpaceTest.cpp)
+mensura_add_test(ScaledBasisTest SOURCES ScaledBasisTest.cpp ToyPopulation.h)
 mensura_add_test(FeatureAnalysisTest SOURCES FeatureAnalysisTest.cpp)
 mensura_add_test(MeasurementInferenceTest SOURCES MeasurementInferenceTest.cpp)
 mensura_add_test(RoughnessTest SOURCES RoughnessTest.cpp)

@@ -1,0 +1,60 @@
+#include "core/model/ScaledBasis.h"
+
+#include <stdexcept>
+
+namespace mensura {
+
+ScaledBasis scaledBasis(const ShapeSpace& space) {
+  return (space.basis * space.sd.asDiagonal()).cast<float>();
+}
+
+namespace {
+void check(const ShapeSpace& space, const ScaledBasis& basis) {
+  if (basis.rows() != space.mean.size() || basis.cols() != space.sd.size())
+    throw std::invalid_argument("scaled basis: it does not fit the shape space");
+}
+} // namespace
+
+Vertices shapeFromNormalised(const ShapeSpace& space, const ScaledBasis& basis,
+                             const Eigen::VectorXd& z) {
+  check(space, basis);
+  if (z.size() != basis.cols())
+    throw std::invalid_argument("shapeFromNormalised: wrong number of weights");
+  const Eigen::Index k = basis.cols();
+  Vertices out(space.mean.size() / 3, 3);
+  double* x = out.data(); // row-major: coordinate i of the flattened shape
+  for (Eigen::Index i = 0; i < basis.rows(); ++i) {
+    const float* row = basis.data() + i * k;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0; // four chains, so the loop vectorises
+    Eigen::Index j = 0;
+    for (; j + 4 <= k; j += 4) {
+      s0 += double(row[j]) * z[j];
+      s1 += double(row[j + 1]) * z[j + 1];
+      s2 += double(row[j + 2]) * z[j + 2];
+      s3 += double(row[j + 3]) * z[j + 3];
+    }
+    for (; j < k; ++j)
+      s0 += double(row[j]) * z[j];
+    x[i] = space.mean[i] + ((s0 + s1) + (s2 + s3));
+  }
+  return out;
+}
+
+Eigen::VectorXd normalisedOfShape(const ShapeSpace& space, const ScaledBasis& basis,
+                                  const Vertices& vertices) {
+  check(space, basis);
+  if (vertices.size() != space.mean.size())
+    throw std::invalid_argument("normalisedOfShape: wrong vertex count");
+  const Eigen::Index k = basis.cols();
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(k);
+  const double* x = vertices.data();
+  for (Eigen::Index i = 0; i < basis.rows(); ++i) {
+    const double d = x[i] - space.mean[i];
+    const float* row = basis.data() + i * k;
+    for (Eigen::Index j = 0; j < k; ++j)
+      sum[j] += d * double(row[j]);
+  }
+  return sum.cwiseQuotient(space.sd.cwiseProduct(space.sd));
+}
+
+} // namespace mensura
