@@ -1,6 +1,7 @@
 #include "core/fit/MeasurementEnergy.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace mensura {
@@ -9,9 +10,12 @@ MeasurementEnergy::MeasurementEnergy(const std::vector<Linearisation>& linearisa
                                      const std::vector<double>& targets, const Vertices& at) {
   if (linearisations.size() != targets.size())
     throw std::invalid_argument("MeasurementEnergy: one target per linearisation expected");
+  targets_ = Eigen::Map<const Eigen::VectorXd>(targets.data(), Eigen::Index(targets.size()));
   for (const Linearisation& lin : linearisations)
     for (const Segment& s : lin.segments)
       vertices_.insert(vertices_.end(), {s.from.a, s.from.b, s.to.a, s.to.b});
+  for (const Linearisation& lin : linearisations)
+    vertices_.insert(vertices_.end(), lin.floorGuard.begin(), lin.floorGuard.end());
   std::sort(vertices_.begin(), vertices_.end());
   vertices_.erase(std::unique(vertices_.begin(), vertices_.end()), vertices_.end());
   const auto compact = [&](int v) {
@@ -39,6 +43,20 @@ MeasurementEnergy::MeasurementEnergy(const std::vector<Linearisation>& linearisa
       t.measurement = static_cast<int>(m);
       terms_.push_back(t);
     }
+    if (!lin.floorGuard.empty() && lin.axis && lin.segments.size() == 1) {
+      const int floor = lin.segments.front().from.a;
+      for (const int v : lin.floorGuard) {
+        Term t;
+        t.vertex = {compact(floor), compact(floor), compact(v), compact(v)};
+        t.weight = {-1.0, 0.0, 1.0, 0.0};
+        t.alongAxis = true;
+        t.axis = *lin.axis;
+        t.guard = true;
+        t.guardScale = 2.0 * targets[m];
+        t.measurement = static_cast<int>(m);
+        terms_.push_back(t);
+      }
+    }
   }
 }
 
@@ -58,7 +76,13 @@ namespace {
 // r = |d|^2 - t^2 (or (axis . d)^2 - t^2) and dr/dd.
 MeasurementEnergy::Residual residualOf(const MeasurementEnergy::Term& t, const Eigen::Vector3d& d) {
   MeasurementEnergy::Residual r;
-  if (t.alongAxis) {
+  if (t.guard) {
+    const double along = t.axis.dot(d);
+    if (along < 0.0) {
+      r.value = t.guardScale * along;
+      r.dd = t.guardScale * t.axis;
+    }
+  } else if (t.alongAxis) {
     const double along = t.axis.dot(d);
     r.value = along * along - t.targetSquared;
     r.dd = 2.0 * along * t.axis;
@@ -92,9 +116,31 @@ double MeasurementEnergy::value(const Vertices& positions, Vertices& gradient) c
   return e;
 }
 
+Eigen::VectorXd MeasurementEnergy::lengths(const Vertices& positions) const {
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(targets_.size());
+  for (const Term& t : terms_) {
+    if (t.guard) continue;
+    const Eigen::Vector3d d = difference(t, positions);
+    out(t.measurement) += t.alongAxis ? std::abs(t.axis.dot(d)) : d.norm();
+  }
+  return out;
+}
+
+bool MeasurementEnergy::lengthsSettled(const Eigen::VectorXd& before,
+                                       const Eigen::VectorXd& after, double energyBefore,
+                                       double energyAfter, double tolerance,
+                                       double share) const {
+  if (before.size() != targets_.size() || after.size() != targets_.size()) return false;
+  if (!(energyBefore - energyAfter <= share * energyBefore)) return false;
+  if (targets_.size() == 0) return true;
+  const double misfit = (after - targets_).cwiseAbs().maxCoeff();
+  return (after - before).cwiseAbs().maxCoeff() < tolerance + share * misfit;
+}
+
 double MeasurementEnergy::negligibleValue(double relativeLengthError) const {
   double e = 0.0;
   for (const Term& t : terms_) {
+    if (t.guard) continue;
     const double r = 2.0 * relativeLengthError * t.targetSquared;
     e += r * r;
   }

@@ -6,7 +6,9 @@
 //
 // with l_t the measurement's target, l_g(e) the segment's length and l_g the measurement's
 // value at linearisation time (for a Euclidean distance l_t(e) = l_t). Heights measure along
-// their axis: |axis . (q_e - p_e)|^2 replaces the squared length. Units: mm, so E_m is in mm^4.
+// their axis: |axis . (q_e - p_e)|^2 replaces the squared length, and heights to the floor add
+// one-sided guard terms that keep the floor where the segment starts. Units: mm, so E_m is
+// in mm^4.
 //
 // The energy only sees the vertices its segments touch. It works on those alone, in a compact
 // numbering (vertices()[i] is mesh vertex number of compact vertex i), so that stage 1 needs
@@ -29,6 +31,12 @@ public:
     double targetSquared = 0.0; // l_t(e)^2
     bool alongAxis = false;     // heights: (axis . d)^2 instead of |d|^2
     Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    // A floor guard (Linearisation::floorGuard): d runs from the floor vertex to a vertex near
+    // it, and the residual is guardScale * min(0, axis . d), zero while that vertex stays
+    // above the floor; guardScale = 2 l_t makes a vertex sinking by h below the floor cost as
+    // much as the height being off by h.
+    bool guard = false;
+    double guardScale = 0.0;
     int measurement = 0; // position in the `linearisations` given to the constructor
   };
 
@@ -54,6 +62,18 @@ public:
   double value(const Vertices& positions) const;
   double value(const Vertices& positions, Vertices& gradient) const;
 
+  // Each measurement's length at compact positions, summed over its segments (not its guards):
+  // what it measures while its combinatorics stay those of the linearisation. One entry per
+  // linearisation given to the constructor.
+  Eigen::VectorXd lengths(const Vertices& positions) const;
+  // TerminationCriteria's length test between two iterates, from their lengths() and the
+  // energies being minimised there: true when no length moved by more than tolerance + share *
+  // (the largest |length - target| at `after`) and the energy fell by at most share of itself
+  // (a short step of a line search moves the lengths little but is not the tail).
+  bool lengthsSettled(const Eigen::VectorXd& before, const Eigen::VectorXd& after,
+                      double energyBefore, double energyAfter, double tolerance,
+                      double share) const;
+
   // The energy at which every segment is off its target length by the relative error
   // `relativeLengthError` (r_e = 2 eps l_t(e)^2): sum of (2 eps l_t(e)^2)^2. Below it the
   // targets are met to that precision and E_m is rounding noise, not information.
@@ -78,6 +98,7 @@ public:
 private:
   std::vector<int> vertices_;
   std::vector<Term> terms_;
+  Eigen::VectorXd targets_; // per linearisation
 };
 
 } // namespace mensura

@@ -38,6 +38,7 @@ struct Stop {};
 struct ScaledProblem {
   const Objective& f;
   const IterationObserver& observer;
+  const ConvergenceTest& converged;
   Termination& termination;
   Eigen::VectorXd best;
   double bestEnergy = std::numeric_limits<double>::infinity(); // scaled
@@ -62,7 +63,8 @@ struct ScaledProblem {
     ++iterations;
     const double energy = scaledEnergy / termination.scale();
     if (observer) observer(iterations, x, energy);
-    if (termination.stop(iterations, energy, scaledGradient.norm() / termination.scale()))
+    if (termination.stop(iterations, energy, scaledGradient.norm() / termination.scale()) ||
+        (converged && converged(x)))
       throw Stop{};
   }
 };
@@ -85,7 +87,8 @@ public:
 
 MinimiserReport minimiseLbfgs(const Objective& f, Eigen::VectorXd& x,
                               const TerminationCriteria& criteria,
-                              const IterationObserver& observer) {
+                              const IterationObserver& observer,
+                              const ConvergenceTest& converged) {
   Eigen::VectorXd gradient(x.size());
   const double e0 = f(x, gradient);
   if (!std::isfinite(e0)) throw std::runtime_error("the energy is not finite at the start");
@@ -102,7 +105,7 @@ MinimiserReport minimiseLbfgs(const Objective& f, Eigen::VectorXd& x,
   param.max_linesearch = 40;
   LBFGSpp::LBFGSSolver<double, ObservedLineSearch> solver(param);
 
-  ScaledProblem problem{f, observer, termination, x, 1.0, 0};
+  ScaledProblem problem{f, observer, converged, termination, x, 1.0, 0};
   double fx = 0.0;
   try {
     solver.minimize(problem, x, fx);

@@ -22,6 +22,17 @@ struct TerminationCriteria {
   // noise of E (seen: 100 Gauss-Newton iterations at E = 1e-21 mm^4); the predictor sets it
   // from MeasurementEnergy::negligibleValue.
   double negligibleEnergy = 0.0;
+  // Stop once an iteration moved no measurement's linearised length by more than
+  // lengthTolerance (mm) + misfitShare * the largest |length - target| (both 0: off; see
+  // MeasurementEnergy::lengthsSettled). Not in the paper: its relative-change test assumes
+  // fast final convergence, but with 30 measurements E_m has no zero in the shape space
+  // (hundreds of segment targets, ~200 components) and both stages converge linearly onto a
+  // positive minimum, trading the lengths against each other by hundredths of a mm while E
+  // changes in its fifth digit (stage 1: 100 iterations per linearisation, to its cap). An
+  // iteration that moves the lengths by under 1% of their remaining misfit, or 1 um, no
+  // longer changes the result. The minimisers apply it through a ConvergenceTest.
+  double lengthTolerance = 0.0;
+  double misfitShare = 0.0;
 };
 
 // Applies the criteria one iteration at a time.
@@ -55,11 +66,17 @@ using Objective = std::function<double(const Eigen::VectorXd& x, Eigen::VectorXd
 using IterationObserver =
     std::function<void(int iteration, const Eigen::VectorXd& x, double energy)>;
 
+// Called after each iteration with the new iterate, after the observer; true ends the
+// optimisation there (the lengthTolerance test, which needs the energy's measurements).
+using ConvergenceTest = std::function<bool(const Eigen::VectorXd& x)>;
+
 // Minimises f from x (in: the start; out: the best point found) with L-BFGS (memory 8,
-// backtracking line search with the Wolfe condition), stopping by `criteria`. A line search
-// that cannot make progress ends the optimisation at the best point. Deterministic.
+// backtracking line search with the Wolfe condition), stopping by `criteria` or `converged`.
+// A line search that cannot make progress ends the optimisation at the best point.
+// Deterministic.
 MinimiserReport minimiseLbfgs(const Objective& f, Eigen::VectorXd& x,
                               const TerminationCriteria& criteria,
-                              const IterationObserver& observer = {});
+                              const IterationObserver& observer = {},
+                              const ConvergenceTest& converged = {});
 
 } // namespace mensura

@@ -34,7 +34,18 @@ struct PredictionParameters {
   int maxIterations = 100;              // per optimisation (paper §4.3)
   double gradientTolerance = 1e-8;      // stop when |grad| is below (paper §4.3)
   double relativeEnergyTolerance = 1e8 * 2.220446049250313e-16; // 1e8 machine eps (§4.3)
+  // Also stop an optimisation once an iteration moves no given measurement's linearised
+  // length by more than lengthTolerance (mm) + misfitShare * the largest remaining misfit
+  // (both 0: the paper's criteria alone; see TerminationCriteria). 1 um is 50 times finer
+  // than the accuracy asked of the lengths (0.05 mm); this ends the linear tails of both
+  // stages with 30 measurements, which decided nothing.
+  double lengthTolerance = 1e-3;
+  double misfitShare = 0.01;
   Stage2Solver stage2Solver = Stage2Solver::GaussNewton;
+  // Stage 1 minimises within |z_i| <= l (ShapeSpaceFit::minimise). false: the paper's order,
+  // minimise unconstrained and clamp afterwards, which can land far from the minimum and
+  // fit worse than feature analysis (kept as the reference).
+  bool stage1WithinBounds = true;
   // Stage-1 progress reports carry a freshly reconstructed mesh every this many iterations
   // (each costs one product with the 3m x k basis, ~10 ms at 60k triangles); the reports in
   // between repeat the last mesh, and 0 sends only the start and end shapes. Results do not
@@ -68,7 +79,12 @@ struct StageReport {
   double milliseconds = 0.0;    // wall clock
   double cpuMilliseconds = 0.0; // CPU time of the predicting thread: holds on a busy machine
   int iterations = 0; // summed over the relinearisations
+  // E_m of the given targets, linearised afresh at the stage's result: the measure by which
+  // each stage must do at least as well as the one before.
   double finalEnergy = 0.0;
+  // The stage's own result fit the targets worse (higher finalEnergy) than its start, which
+  // was kept instead: the pipeline is never worse than feature analysis alone.
+  bool rejected = false;
 };
 
 struct PredictionResult {

@@ -9,9 +9,11 @@
 #include "core/mesh/MeshTopology.h"
 #include "core/model/FeatureAnalysis.h"
 #include "core/model/MeasurementInference.h"
+#include "core/model/ScaledBasis.h"
 #include "core/model/ShapeSpace.h"
 
 #include <chrono>
+#include <limits>
 #include <ctime>
 #include <cmath>
 #include <mutex>
@@ -27,10 +29,16 @@ struct Predictor::Impl {
   SmoothnessEnergy smoothness;
   mutable std::once_flag solverOnce;
   mutable std::unique_ptr<SmoothnessSolver> solver;
+  ScaledBasis scaled; // A diag(sd), row-major: stage 1 gathers its rows, shapeOf multiplies
 
   explicit Impl(std::shared_ptr<const Model> m)
       : model(std::move(m)), measurer(model->faces, model->measurementSet),
-        topology(model->faces, model->vertexCount()), smoothness(topology) {}
+        topology(model->faces, model->vertexCount()), smoothness(topology),
+        scaled(scaledBasis(model->shapeSpace)) {}
+
+  Vertices shapeOf(const Eigen::VectorXd& z) const {
+    return shapeFromNormalised(model->shapeSpace, scaled, z);
+  }
 
   const SmoothnessSolver& smoothnessSolver() const {
     std::call_once(solverOnce, [this] { solver = std::make_unique<SmoothnessSolver>(smoothness); });
@@ -62,14 +70,20 @@ void checkParameters(const PredictionParameters& p) {
   if (!(p.lambda >= 0.0 && p.lambda < 1.0)) fail("lambda must be in [0, 1)");
   if (p.s < 1) fail("s must be at least 1");
   if (p.maxIterations < 0) fail("the iteration limit must not be negative");
-  if (!(p.gradientTolerance >= 0.0) || !(p.relativeEnergyTolerance >= 0.0))
+  if (!(p.gradientTolerance >= 0.0) || !(p.relativeEnergyTolerance >= 0.0) ||
+      !(p.lengthTolerance >= 0.0) || !(p.misfitShare >= 0.0))
     fail("the tolerances must not be negative");
   if (p.stage1MeshInterval < 0) fail("the stage-1 mesh interval must not be negative");
 }
 
-Vertices shapeOf(const ShapeSpace& space, const Eigen::VectorXd& z) {
-  return shapeFromWeights(space, z.cwiseProduct(space.sd));
-}
+// Every measurement linearised at one shape: the report's values, the next stage's first
+// linearisation and, for the given ones, E_m with its targets, which decides whether a stage's
+// result is kept.
+struct Measured {
+  std::vector<Linearisation> linearisations; // all measurements, model order
+  Eigen::VectorXd values;
+  double energy = 0.0; // E_m of the given targets, linearised here
+};
 
 } // namespace
 
@@ -95,8 +109,10 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
       givenValues.push_back(*t);
     }
   checkParameters(parameters);
-  const TerminationCriteria criteria{parameters.maxIterations, parameters.gradientTolerance,
-                                     parameters.relativeEnergyTolerance};
+  TerminationCriteria criteria{parameters.maxIterations, parameters.gradientTolerance,
+                               parameters.relativeEnergyTolerance};
+  criteria.lengthTolerance = parameters.lengthTolerance;
+  criteria.misfitShare = parameters.misfitShare;
   const ShapeSpace& space = m.shapeSpace;
 
   PredictionResult result;
@@ -107,12 +123,29 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     if (!progress) return;
     progress(Progress{stage, relinearisation, iteration, energy, std::move(vertices), finished});
   };
-  const auto linearise = [&](const Vertices& at) {
+  const auto energyOf = [&](const std::vector<Linearisation>& all, const Vertices& at) {
     std::vector<Linearisation> lins;
     lins.reserve(given.size());
     for (const int i : given)
-      lins.push_back(measurer.linearise(i, at));
+      lins.push_back(all[std::size_t(i)]);
     return MeasurementEnergy(lins, givenValues, at);
+  };
+  const auto linearise = [&](const Vertices& at) {
+    std::vector<Linearisation> all(given.empty() ? 0 : std::size_t(given.back()) + 1);
+    for (const int i : given)
+      all[std::size_t(i)] = measurer.linearise(i, at);
+    return energyOf(all, at);
+  };
+  const auto measure = [&](const Vertices& at) {
+    Measured out;
+    out.values.resize(count);
+    for (int i = 0; i < count; ++i) {
+      out.linearisations.push_back(measurer.linearise(i, at));
+      out.values(i) = out.linearisations.back().value;
+    }
+    const MeasurementEnergy e = energyOf(out.linearisations, at);
+    out.energy = e.value(e.gather(at));
+    return out;
   };
 
   // Feature analysis (§3.3): infer the unset measurements, W = B P, clamp at l.
@@ -122,58 +155,73 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   const InferredMeasurements inferred = inferMeasurements(m.measurementStatistics, targets);
   Eigen::VectorXd z = clampWeights(normalisedWeights(m.featureAnalysis, inferred.values),
                                    parameters.l);
-  auto shape = std::make_shared<const Vertices>(shapeOf(space, z));
-  const Eigen::VectorXd faValues = measurer.measureAll(*shape);
+  auto shape = std::make_shared<const Vertices>(shapeOf(z));
+  const Measured fa = measure(*shape);
   for (int i = 0; i < count; ++i) {
     MeasurementOutcome& o = result.measurements[std::size_t(i)];
     o.target = inferred.values(i);
     o.inferred = inferred.inferred[std::size_t(i)];
-    o.afterFeatureAnalysis = o.afterStage1 = o.achieved = faValues(i);
+    o.afterFeatureAnalysis = o.afterStage1 = o.achieved = fa.values(i);
   }
   result.featureAnalysisVertices = *shape;
   result.featureAnalysis.milliseconds = millisecondsSince(start);
   result.featureAnalysis.cpuMilliseconds = threadCpuMs() - cpuStart;
-  report(Stage::FeatureAnalysis, 0, 0, 0.0, shape, true);
+  result.featureAnalysis.finalEnergy = fa.energy;
+  report(Stage::FeatureAnalysis, 0, 0, fa.energy, shape, true);
 
   const bool fit = !given.empty();
-  // Stage 1 (§4.1): E_m over the normalised weights, relinearised s times, then clamped.
+  const Measured* previous = &fa;
+  // Stage 1 (§4.1): E_m over the normalised weights, relinearised s times, within |z| <= l.
+  Measured stage1;
   if (parameters.method != Method::FeatureAnalysis && fit) {
     start = Clock::now();
     cpuStart = threadCpuMs();
+    const Eigen::VectorXd zFa = z;
     Vertices current = *shape;
     int iterations = 0;
+    const double bound = parameters.stage1WithinBounds
+                             ? parameters.l
+                             : std::numeric_limits<double>::infinity();
     for (int r = 0; r < parameters.s; ++r) {
       cancel.throwIfCancelled();
-      const MeasurementEnergy energy = linearise(current);
-      const ShapeSpaceFit stage(space, energy);
+      const MeasurementEnergy energy =
+          r == 0 ? energyOf(fa.linearisations, current) : linearise(current);
+      const ShapeSpaceFit stage(space, scaled, energy);
       TerminationCriteria stop = criteria;
       stop.negligibleEnergy = energy.negligibleValue(parameters.relativeEnergyTolerance);
       const MinimiserReport done = stage.minimise(
-          z, stop, [&](int iteration, const Eigen::VectorXd& at, double e) {
+          z, stop, bound, [&](int iteration, const Eigen::VectorXd& at, double e) {
             cancel.throwIfCancelled();
             if (progress && parameters.stage1MeshInterval > 0 &&
                 iteration % parameters.stage1MeshInterval == 0)
-              shape = std::make_shared<const Vertices>(shapeOf(space, at));
+              shape = std::make_shared<const Vertices>(shapeOf(at));
             report(Stage::Stage1, r, iteration, e, shape, false);
           });
       iterations += done.iterations;
-      result.stage1.finalEnergy = done.energy;
-      if (r + 1 < parameters.s) current = shapeOf(space, z);
+      if (r + 1 < parameters.s) current = shapeOf(z);
     }
-    z = clampWeights(z, parameters.l);
-    shape = std::make_shared<const Vertices>(shapeOf(space, z));
+    z = clampWeights(z, parameters.l); // a no-op within the bounds; the paper's clamp without
+    shape = std::make_shared<const Vertices>(shapeOf(z));
+    stage1 = measure(*shape);
+    // Kept only if it fits the targets at least as well as feature analysis did.
+    if (stage1.energy > fa.energy) {
+      result.stage1.rejected = true;
+      z = zFa;
+      shape = std::make_shared<const Vertices>(result.featureAnalysisVertices);
+      stage1 = fa;
+    }
+    previous = &stage1;
     result.stage1.iterations = iterations;
+    result.stage1.finalEnergy = stage1.energy;
     result.stage1.milliseconds = millisecondsSince(start);
     result.stage1.cpuMilliseconds = threadCpuMs() - cpuStart;
     report(Stage::Stage1, parameters.s - 1, iterations, result.stage1.finalEnergy, shape, true);
   }
   result.stage1Vertices = *shape;
-  if (parameters.method != Method::FeatureAnalysis) {
-    const Eigen::VectorXd values = fit ? measurer.measureAll(*shape) : faValues;
+  if (parameters.method != Method::FeatureAnalysis)
     for (int i = 0; i < count; ++i)
       result.measurements[std::size_t(i)].afterStage1 =
-          result.measurements[std::size_t(i)].achieved = values(i);
-  }
+          result.measurements[std::size_t(i)].achieved = previous->values(i);
 
   // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
   if (parameters.method == Method::Full && fit) {
@@ -187,7 +235,8 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     int iterations = 0;
     for (int r = 0; r < parameters.s; ++r) {
       cancel.throwIfCancelled();
-      const MeasurementEnergy energy = linearise(x);
+      const MeasurementEnergy energy =
+          r == 0 ? energyOf(previous->linearisations, x) : linearise(x);
       const VertexFit stage(topology, smoothness, solver, energy, reference, parameters.lambda);
       const auto observer = [&](int iteration, const Eigen::VectorXd& at, double e) {
         cancel.throwIfCancelled();
@@ -204,19 +253,28 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
           solver ? stage.minimiseGaussNewton(x, stop, observer, cancel)
                  : stage.minimiseLbfgs(x, stop, observer);
       iterations += done.iterations;
-      result.stage2.finalEnergy = done.energy;
+    }
+    Measured final = measure(x);
+    // Kept only if it fits the targets at least as well as the stage-1 shape.
+    if (final.energy > previous->energy) {
+      result.stage2.rejected = true;
+      x = reference;
+      final = *previous;
     }
     shape = std::make_shared<const Vertices>(std::move(x));
     result.stage2.iterations = iterations;
+    result.stage2.finalEnergy = final.energy;
     result.stage2.milliseconds = millisecondsSince(start);
     result.stage2.cpuMilliseconds = threadCpuMs() - cpuStart;
-    const Eigen::VectorXd values = measurer.measureAll(*shape);
     for (int i = 0; i < count; ++i)
-      result.measurements[std::size_t(i)].achieved = values(i);
+      result.measurements[std::size_t(i)].achieved = final.values(i);
     report(Stage::Stage2, parameters.s - 1, iterations, result.stage2.finalEnergy, shape, true);
   }
   result.vertices = *shape;
-  result.mahalanobis = weightsOfShape(space, result.vertices).cwiseQuotient(space.sd).norm();
+  // Shapes of the shape space are their own projection (up to the basis' float rounding).
+  result.mahalanobis = parameters.method == Method::Full && fit
+                           ? normalisedOfShape(space, scaled, result.vertices).norm()
+                           : z.norm();
   return result;
 }
 

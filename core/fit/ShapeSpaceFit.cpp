@@ -1,30 +1,51 @@
 #include "core/fit/ShapeSpaceFit.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/SparseCore>
 
 #include <stdexcept>
 #include <vector>
 
 namespace mensura {
 
+namespace {
+void checkVertices(const MeasurementEnergy& energy, const ShapeSpace& space) {
+  for (const int v : energy.vertices())
+    if (3 * Eigen::Index(v) + 2 >= space.mean.size())
+      throw std::invalid_argument("ShapeSpaceFit: a segment vertex is outside the shape space");
+}
+} // namespace
+
 ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const MeasurementEnergy& energy)
     : energy_(energy) {
+  checkVertices(energy, space);
   const Eigen::Index k = space.basis.cols();
   const Eigen::Index t = energy.vertexCount();
+  const std::vector<int>& vertices = energy.vertices();
   rows_.resize(3 * t, k);
   mean_.resize(3 * t);
-  const std::vector<int>& vertices = energy.vertices();
-  for (Eigen::Index i = 0; i < t; ++i) {
-    const Eigen::Index v = vertices[std::size_t(i)];
-    if (3 * v + 2 >= space.mean.size())
-      throw std::invalid_argument("ShapeSpaceFit: a segment vertex is outside the shape space");
-    mean_.segment<3>(3 * i) = space.mean.segment<3>(3 * v);
-  }
+  for (Eigen::Index i = 0; i < t; ++i)
+    mean_.segment<3>(3 * i) = space.mean.segment<3>(3 * vertices[std::size_t(i)]);
   for (Eigen::Index j = 0; j < k; ++j) // column by column: the basis is column-major
     for (Eigen::Index i = 0; i < t; ++i)
       rows_.col(j).segment<3>(3 * i) =
           space.basis.col(j).segment<3>(3 * vertices[std::size_t(i)]) * space.sd(j);
+}
+
+ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
+                             const MeasurementEnergy& energy)
+    : energy_(energy) {
+  checkVertices(energy, space);
+  if (scaled.rows() != space.mean.size() || scaled.cols() != space.sd.size())
+    throw std::invalid_argument("ShapeSpaceFit: the scaled basis does not fit the shape space");
+  const Eigen::Index t = energy.vertexCount();
+  const std::vector<int>& vertices = energy.vertices();
+  rows_.resize(3 * t, scaled.cols());
+  mean_.resize(3 * t);
+  for (Eigen::Index i = 0; i < t; ++i) {
+    const Eigen::Index v = vertices[std::size_t(i)];
+    mean_.segment<3>(3 * i) = space.mean.segment<3>(3 * v);
+    rows_.middleRows<3>(3 * i) = scaled.middleRows<3>(3 * v).cast<double>();
+  }
 }
 
 Vertices ShapeSpaceFit::positions(const Eigen::VectorXd& z) const {
@@ -48,18 +69,20 @@ double ShapeSpaceFit::energy(const Eigen::VectorXd& z, Eigen::VectorXd& gradient
 Eigen::MatrixXd ShapeSpaceFit::curvature(const Eigen::VectorXd& z, double relativeDamping) const {
   std::vector<MeasurementEnergy::Residual> residuals;
   energy_.residuals(positions(z), residuals);
-  // J = G rows_, G (terms x 3T) sparse: dr_e/dP = weight[k] * dr/dd at the term's vertices.
+  // Row e of J = dr_e/dz: sum over the term's vertices of weight[k] * dr/dd . (their 3 rows).
   const std::vector<MeasurementEnergy::Term>& terms = energy_.terms();
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(terms.size() * 12);
-  for (std::size_t e = 0; e < terms.size(); ++e)
-    for (int k = 0; k < 4; ++k)
-      for (int c = 0; c < 3; ++c)
-        entries.emplace_back(int(e), 3 * terms[e].vertex[std::size_t(k)] + c,
-                             terms[e].weight[std::size_t(k)] * residuals[e].dd(c));
-  Eigen::SparseMatrix<double> g(Eigen::Index(terms.size()), rows_.rows());
-  g.setFromTriplets(entries.begin(), entries.end()); // sums a vertex's repeated entries
-  const Eigen::MatrixXd j = g * rows_;
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(Eigen::Index(terms.size()), rows_.cols());
+  Eigen::RowVectorXd row(rows_.cols());
+  for (std::size_t e = 0; e < terms.size(); ++e) {
+    row.setZero();
+    for (int k = 0; k < 4; ++k) {
+      const double w = terms[e].weight[std::size_t(k)];
+      if (w == 0.0) continue;
+      const Eigen::Index v = terms[e].vertex[std::size_t(k)];
+      row.noalias() += (w * residuals[e].dd.transpose()) * rows_.middleRows<3>(3 * v);
+    }
+    j.row(Eigen::Index(e)) = row;
+  }
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(rows_.cols(), rows_.cols());
   h.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), 2.0);
   const double largest = h.diagonal().maxCoeff();
@@ -68,30 +91,92 @@ Eigen::MatrixXd ShapeSpaceFit::curvature(const Eigen::VectorXd& z, double relati
 }
 
 MinimiserReport ShapeSpaceFit::minimise(Eigen::VectorXd& z, const TerminationCriteria& criteria,
-                                        const IterationObserver& observer) const {
+                                        double bound, const IterationObserver& observer) const {
   if (energy_.empty()) return {0, 0.0};
-  // z = z0 + U^-1 y with U^T U the curvature at the start, so dE/dy = U^-T dE/dz.
-  const Eigen::LLT<Eigen::MatrixXd> llt(curvature(z, kPreconditionerDamping));
-  if (llt.info() != Eigen::Success)
-    throw std::runtime_error("ShapeSpaceFit: the preconditioner is not positive definite");
-  const Eigen::VectorXd z0 = z;
-  const auto weights = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd {
-    return z0 + llt.matrixU().solve(y);
+  if (!(bound > 0.0)) throw std::invalid_argument("ShapeSpaceFit: the bound must be positive");
+  const auto clamp = [bound](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    return v.cwiseMax(-bound).cwiseMin(bound);
   };
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(z.size());
-  const MinimiserReport report = minimiseLbfgs(
-      [&](const Eigen::VectorXd& at, Eigen::VectorXd& g) {
-        const double e = energy(weights(at), g);
-        g = llt.matrixL().solve(g);
-        return e;
-      },
-      y, criteria,
-      observer ? IterationObserver([&](int iteration, const Eigen::VectorXd& at, double e) {
-        observer(iteration, weights(at), e);
-      })
-               : IterationObserver{});
-  z = weights(y);
-  return report;
+  z = clamp(z);
+  const Eigen::MatrixXd h = curvature(z, kPreconditionerDamping);
+  std::vector<bool> fixed(std::size_t(z.size()), false);
+  MinimiserReport total{0, energy(z)};
+  for (;;) {
+    std::vector<Eigen::Index> free;
+    for (Eigen::Index i = 0; i < z.size(); ++i)
+      if (!fixed[std::size_t(i)]) free.push_back(i);
+    const Eigen::Index n = Eigen::Index(free.size());
+    TerminationCriteria remaining = criteria;
+    remaining.maxIterations = criteria.maxIterations - total.iterations;
+    if (n == 0 || remaining.maxIterations <= 0) break;
+    Eigen::MatrixXd hf(n, n);
+    for (Eigen::Index a = 0; a < n; ++a)
+      for (Eigen::Index b = 0; b < n; ++b)
+        hf(a, b) = h(free[std::size_t(a)], free[std::size_t(b)]);
+    // z_F = z0_F + U^-1 y with U^T U = H_FF, so dE/dy = U^-T dE/dz_F.
+    const Eigen::LLT<Eigen::MatrixXd> llt(hf);
+    if (llt.info() != Eigen::Success)
+      throw std::runtime_error("ShapeSpaceFit: the preconditioner is not positive definite");
+    const Eigen::VectorXd z0 = z;
+    const auto unclamped = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd {
+      const Eigen::VectorXd step = llt.matrixU().solve(y);
+      Eigen::VectorXd w = z0;
+      for (Eigen::Index a = 0; a < n; ++a)
+        w(free[std::size_t(a)]) += step(a);
+      return w;
+    };
+    // The lengths at the last point evaluated, which the line search ends on: the accepted one.
+    const bool testLengths = criteria.lengthTolerance > 0.0 || criteria.misfitShare > 0.0;
+    Eigen::VectorXd evaluated, accepted = testLengths ? energy_.lengths(positions(z0))
+                                                      : Eigen::VectorXd();
+    double evaluatedEnergy = 0.0, acceptedEnergy = energy(z0);
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+    const MinimiserReport report = minimiseLbfgs(
+        [&](const Eigen::VectorXd& at, Eigen::VectorXd& g) {
+          const Eigen::VectorXd w = unclamped(at);
+          const Vertices p = positions(clamp(w));
+          Vertices gp;
+          const double e = energy_.value(p, gp);
+          if (testLengths) evaluated = energy_.lengths(p);
+          evaluatedEnergy = e;
+          const Eigen::VectorXd gz = rows_.transpose() * asShapeVector(gp);
+          Eigen::VectorXd gf(n);
+          for (Eigen::Index a = 0; a < n; ++a) { // zero along components past their bound
+            const Eigen::Index i = free[std::size_t(a)];
+            gf(a) = std::abs(w(i)) > bound ? 0.0 : gz(i);
+          }
+          g = llt.matrixL().solve(gf);
+          return e;
+        },
+        y, remaining,
+        observer ? IterationObserver([&](int iteration, const Eigen::VectorXd& at, double e) {
+          observer(total.iterations + iteration, clamp(unclamped(at)), e);
+        })
+                 : IterationObserver{},
+        testLengths ? ConvergenceTest([&](const Eigen::VectorXd&) {
+          const bool settled =
+              energy_.lengthsSettled(accepted, evaluated, acceptedEnergy, evaluatedEnergy,
+                                     criteria.lengthTolerance, criteria.misfitShare);
+          accepted = evaluated;
+          acceptedEnergy = evaluatedEnergy;
+          return settled;
+        })
+                    : ConvergenceTest{});
+    total.iterations += report.iterations;
+    total.energy = report.energy;
+    z = clamp(unclamped(y));
+    // Components held at their bound by a gradient pointing out of the box: fix them there.
+    Eigen::VectorXd g;
+    energy(z, g);
+    bool more = false;
+    for (const Eigen::Index i : free)
+      if (std::abs(z(i)) >= bound && g(i) * z(i) < 0.0) {
+        fixed[std::size_t(i)] = true;
+        more = true;
+      }
+    if (!more) break;
+  }
+  return total;
 }
 
 } // namespace mensura

@@ -9,41 +9,61 @@
 #include "core/fit/MeasurementEnergy.h"
 #include "core/fit/Minimiser.h"
 #include "core/model/Model.h"
+#include "core/model/ScaledBasis.h"
 
 #include <Eigen/Core>
+#include <limits>
 
 namespace mensura {
 
 class ShapeSpaceFit {
 public:
-  // space, energy: in, must outlive this object.
+  // space, energy: in, must outlive this object. scaled: in, scaledBasis(space), read here
+  // only; the form without it gathers from the column-major basis in double (slower, for
+  // one-off use and tests).
   ShapeSpaceFit(const ShapeSpace& space, const MeasurementEnergy& energy);
+  ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
+                const MeasurementEnergy& energy);
 
   double energy(const Eigen::VectorXd& z) const;
   double energy(const Eigen::VectorXd& z, Eigen::VectorXd& gradient) const;
   // The touched vertices' positions (compact order of the energy) at z.
   Vertices positions(const Eigen::VectorXd& z) const;
 
-  // Minimises E_m over z from z (in: start, out: result) with L-BFGS, by `criteria`.
+  // Minimises E_m over z from z (in: start, out: result) with L-BFGS, by `criteria`, within
+  // the box |z_i| <= bound (paper §3.3's restriction to l standard deviations; infinity for
+  // none). The start is clamped into the box first.
+  //
   // Preconditioned: the measurements' curvatures differ by many orders of magnitude (a
   // stature's residual is ~L^2, a circumference's hundreds of segments ~(L/N)^2 each), so plain
-  // L-BFGS crawled to its iteration cap. It runs in y, z = z0 + U^-1 y with U^T U =
-  // curvature(z0): the same minimiser, Gauss-Newton-like steps. The gradient test of
-  // `criteria` applies to dE/dy, the gradient in the variables optimised.
+  // L-BFGS crawls to its iteration cap. It runs in y, z_F = z0_F + U^-1 y with U^T U the
+  // Gauss-Newton curvature at the start restricted to the free components F: the same
+  // minimiser, Gauss-Newton-like steps. The gradient test of `criteria` applies to dE/dy.
+  //
+  // The box: the energy minimised is E_m(clamp(z)) (its gradient is zero along components
+  // past their bound), so every iterate's clamped shape is no worse than the start. When a
+  // run ends with components held at their bound by a gradient pointing out of the box, those
+  // are fixed there and the rest minimised again (an active set; the iteration cap is shared).
+  // Clamping only after an unconstrained minimisation, as the paper does, let z wander far
+  // past l along weakly determined directions and the clamp then undid stage 1's work.
   MinimiserReport minimise(Eigen::VectorXd& z, const TerminationCriteria& criteria,
+                           double bound = std::numeric_limits<double>::infinity(),
                            const IterationObserver& observer = {}) const;
 
   // Gauss-Newton curvature of E_m at z, 2 J^T J with J = dr/dz over the terms' residuals,
   // plus relativeDamping times its largest diagonal entry on the diagonal (positive definite
-  // when some measurements leave components undetermined). The damping also keeps the steps
-  // in weakly determined directions short: 1e-9 let z wander past the clamp at l (MakeHuman
-  // held-out errors 10x those of 1e-5), 1e-4 converged more slowly.
+  // when some measurements leave components undetermined).
   Eigen::MatrixXd curvature(const Eigen::VectorXd& z, double relativeDamping) const;
-  static constexpr double kPreconditionerDamping = 1e-5;
+  // Just enough to make the curvature safely positive definite. Larger dampings were tried as
+  // a way to keep z from wandering (1e-5 before the box): they bury the circumferences'
+  // curvature, 1e-6 of a stature's, and L-BFGS crawled to its cap with 30 measurements (300
+  // iterations, 230 ms at 60k triangles, against 42 iterations at 1e-11).
+  static constexpr double kPreconditionerDamping = 1e-11;
 
 private:
   const MeasurementEnergy& energy_;
-  Eigen::MatrixXd rows_; // 3T x k: rows of A diag(sd) at the touched vertices, x y z per vertex
+  // 3T x k: rows of A diag(sd) at the touched vertices, x y z per vertex
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_;
   Eigen::VectorXd mean_; // 3T
 };
 

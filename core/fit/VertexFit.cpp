@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -52,14 +53,29 @@ double VertexFit::energy(const Vertices& x, Vertices& gradient) const {
 MinimiserReport VertexFit::minimiseLbfgs(Vertices& x, const TerminationCriteria& criteria,
                                          const IterationObserver& observer) const {
   Eigen::VectorXd flat = flatten(x);
+  // The lengths and energy at the last point evaluated, which the line search ends on.
+  Eigen::VectorXd accepted = energy_.lengths(energy_.gather(x));
+  double acceptedEnergy = energy(x), evaluatedEnergy = 0.0;
   const MinimiserReport report = mensura::minimiseLbfgs(
-      [this](const Eigen::VectorXd& v, Eigen::VectorXd& g) {
+      [&](const Eigen::VectorXd& v, Eigen::VectorXd& g) {
         Vertices gradient;
         const double e = energy(unflatten(v), gradient);
         g = flatten(gradient);
+        evaluatedEnergy = e;
         return e;
       },
-      flat, criteria, observer);
+      flat, criteria, observer,
+      (criteria.lengthTolerance > 0.0 || criteria.misfitShare > 0.0)
+          ? ConvergenceTest([&](const Eigen::VectorXd& v) {
+              const Eigen::VectorXd now = energy_.lengths(energy_.gather(unflatten(v)));
+              const bool settled =
+                  energy_.lengthsSettled(accepted, now, acceptedEnergy, evaluatedEnergy,
+                                         criteria.lengthTolerance, criteria.misfitShare);
+              accepted = now;
+              acceptedEnergy = evaluatedEnergy;
+              return settled;
+            })
+          : ConvergenceTest{});
   x = unflatten(flat);
   return report;
 }
@@ -67,9 +83,15 @@ MinimiserReport VertexFit::minimiseLbfgs(Vertices& x, const TerminationCriteria&
 // The Gauss-Newton system at one point: applies H, the local solve B and the preconditioner.
 class VertexFit::Step {
 public:
-  Step(const VertexFit& fit, const Vertices& x) : fit_(fit), energy_(fit.energy_) {
+  // assumeActive: in, per term; floor guards marked are modelled as active although their
+  // vertex is above the floor (see minimiseGaussNewton).
+  Step(const VertexFit& fit, const Vertices& x, const std::vector<char>& assumeActive)
+      : fit_(fit), energy_(fit.energy_) {
     const Vertices positions = energy_.gather(x);
     energy_.residuals(positions, residuals_);
+    const auto& terms = energy_.terms();
+    for (std::size_t e = 0; e < terms.size(); ++e)
+      if (terms[e].guard && assumeActive[e]) residuals_[e].dd = terms[e].guardScale * terms[e].axis;
     chooseDamping();
     chooseRegion();
     factoriseLocal();
@@ -200,12 +222,13 @@ MinimiserReport VertexFit::minimiseGaussNewton(Vertices& x, const TerminationCri
 
   MinimiserReport report;
   report.energy = e;
+  Eigen::VectorXd lengths = energy_.lengths(energy_.gather(x));
+  double previous = e;
   Vertices r, z, p, q, delta, trial;
-  for (int iteration = 1;; ++iteration) {
-    cancel.throwIfCancelled();
-    Step step(*this, x);
-
-    // Preconditioned CG on H delta = -gradient.
+  const auto& terms = energy_.terms();
+  std::vector<char> assumeActive(terms.size(), 0);
+  // Preconditioned CG on H delta = -gradient.
+  const auto solveStep = [&](Step& step) {
     delta.setZero(x.rows(), 3);
     r = -gradient;
     step.precondition(r, z);
@@ -225,6 +248,28 @@ MinimiserReport VertexFit::minimiseGaussNewton(Vertices& x, const TerminationCri
       if (rzNext <= settings.cgTolerance * settings.cgTolerance * rz0) break;
       p = z + (rzNext / rz) * p;
       rz = rzNext;
+    }
+  };
+  for (int iteration = 1;; ++iteration) {
+    cancel.throwIfCancelled();
+    // A floor guard above the floor has neither residual nor curvature, so a step that does
+    // not see it may push the sole through the floor, and the line search would then cut it
+    // to almost nothing. So the guards such a step would make active are modelled as active
+    // and the step solved once more (an active-set prediction).
+    std::fill(assumeActive.begin(), assumeActive.end(), 0);
+    for (int round = 0;; ++round) {
+      Step step(*this, x, assumeActive);
+      solveStep(step);
+      if (round == 1) break;
+      bool more = false;
+      const Vertices moved = energy_.gather(x + delta);
+      for (std::size_t e = 0; e < terms.size(); ++e)
+        if (terms[e].guard && !assumeActive[e] &&
+            terms[e].axis.dot(energy_.difference(terms[e], moved)) < 0.0) {
+          assumeActive[e] = 1;
+          more = true;
+        }
+      if (!more) break;
     }
 
     // Backtracking (Armijo) on E along delta.
@@ -247,6 +292,14 @@ MinimiserReport VertexFit::minimiseGaussNewton(Vertices& x, const TerminationCri
     report.energy = e;
     if (observer) observer(iteration, flatten(x), e);
     if (termination.stop(iteration, e, asShapeVector(gradient).norm())) break;
+    if (criteria.lengthTolerance > 0.0 || criteria.misfitShare > 0.0) {
+      const Eigen::VectorXd now = energy_.lengths(energy_.gather(x));
+      const bool settled = energy_.lengthsSettled(lengths, now, previous, e,
+                                                  criteria.lengthTolerance, criteria.misfitShare);
+      lengths = now;
+      previous = e;
+      if (settled) break;
+    }
   }
   return report;
 }

@@ -36,6 +36,11 @@ struct Linearisation {
   // Set for heights: a segment's length is |axis . (to - from)|, else the Euclidean length.
   std::optional<Eigen::Vector3d> axis;
   double value = 0.0; // the measurement: the sum of the segment lengths at linearisation time
+  // Heights to the floor: the floor is whichever vertex is lowest, so a deformation that keeps
+  // the segment's own bottom vertex in place can still lower the floor under a neighbour and
+  // change the height. These are the other vertices near the floor (kFloorBand), which the
+  // energies keep from passing below the bottom vertex; empty otherwise. Not part of value.
+  std::vector<int> floorGuard;
 
   double segmentLength(const Segment& s, const Vertices& v) const {
     const Eigen::Vector3d d = s.to.position(v) - s.from.position(v);

@@ -3,6 +3,7 @@
 #include "FitTestSupport.h"
 
 #include <QtTest>
+#include <algorithm>
 
 using namespace mensura;
 
@@ -70,14 +71,20 @@ private slots:
     Setup s(1.0);
     const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
     std::vector<int> termsPerMeasurement(s.lins.size(), 0);
+    std::vector<int> guardsPerMeasurement(s.lins.size(), 0);
     bool interpolated = false, projected = false;
     for (const MeasurementEnergy::Term& t : e.terms()) {
-      ++termsPerMeasurement[std::size_t(t.measurement)];
+      ++(t.guard ? guardsPerMeasurement : termsPerMeasurement)[std::size_t(t.measurement)];
       interpolated |= t.weight[0] != 0.0 && t.weight[1] != 0.0; // a hull point inside an edge
       projected |= t.alongAxis;
     }
-    for (std::size_t m = 0; m < s.lins.size(); ++m)
+    bool guarded = false;
+    for (std::size_t m = 0; m < s.lins.size(); ++m) {
       QCOMPARE(termsPerMeasurement[m], int(s.lins[m].segments.size()));
+      QCOMPARE(guardsPerMeasurement[m], int(s.lins[m].floorGuard.size()));
+      guarded |= !s.lins[m].floorGuard.empty(); // the stature stands on the toy's flat sole
+    }
+    QVERIFY(guarded);
     QVERIFY(interpolated);
     QVERIFY(projected);
   }
@@ -112,6 +119,7 @@ private slots:
     // dr/dd against differences of d for a few terms, including a height and a hull segment.
     for (std::size_t t = 0; t < e.terms().size(); t += 17) {
       const MeasurementEnergy::Term& term = e.terms()[t];
+      if (term.guard) continue; // guardsKeepTheFloorUnderTheHeight checks those
       const Eigen::Vector3d d = e.difference(term, p);
       for (int c = 0; c < 3; ++c) {
         Eigen::Vector3d up = d, down = d;
@@ -124,6 +132,70 @@ private slots:
         QVERIFY(std::abs((res(up) - res(down)) / 2e-4 - r[t].dd(c)) < 1e-6 * (1 + d.norm()));
       }
     }
+  }
+
+  // A floor guard costs nothing while its vertex stays above the floor vertex and, below it,
+  // (2 l_t h)^2 for a depth h: as much as the height being off by h. Its gradient agrees with
+  // finite differences on both sides.
+  void guardsKeepTheFloorUnderTheHeight() {
+    Setup s(1.0);
+    std::size_t stature = 0;
+    while (s.lins[stature].floorGuard.empty())
+      ++stature;
+    const Linearisation& lin = s.lins[stature];
+    const MeasurementEnergy e({lin}, {lin.value}, s.toy.mesh.vertices);
+    Vertices p = e.gather(s.toy.mesh.vertices);
+    QVERIFY(e.value(p) < 1e-12); // target met, every guard above the floor
+    const int floor = lin.segments.front().from.a;
+    const int sinking = lin.floorGuard.front();
+    const auto compact = [&](int v) {
+      return int(std::lower_bound(e.vertices().begin(), e.vertices().end(), v) -
+                 e.vertices().begin());
+    };
+    const Eigen::Vector3d up = *lin.axis;
+    const double above = up.dot(p.row(compact(sinking)) - p.row(compact(floor)));
+    const double depth = 0.25;
+    p.row(compact(sinking)) -= (above + depth) * up.transpose(); // 0.25 mm below the floor
+    // The others 0.5 mm above it: a guard level with the floor sits on the kink of min(0, .),
+    // where finite differences see one side only.
+    for (const int v : lin.floorGuard)
+      if (v != sinking)
+        p.row(compact(v)) += (0.5 - up.dot(p.row(compact(v)) - p.row(compact(floor)))) *
+                             up.transpose();
+    const double expected = std::pow(2.0 * lin.value * depth, 2);
+    QVERIFY2(std::abs(e.value(p) - expected) < 1e-9 * expected,
+             qPrintable(QString("%1 vs %2").arg(e.value(p)).arg(expected)));
+    // The measured lengths ignore guards: the height's own segment did not change.
+    QVERIFY(std::abs(e.lengths(p)(0) - lin.value) < 1e-9);
+    Vertices analytic;
+    e.value(p, analytic);
+    const Vertices numeric =
+        test::numericGradient([&](const Vertices& x) { return e.value(x); }, p, 1e-5);
+    QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-6,
+             qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
+    QVERIFY(analytic.row(compact(sinking)).dot(up) < 0.0); // raising it lowers the energy
+  }
+
+  // lengths() sums each measurement's segments; lengthsSettled compares their change with
+  // the tolerance plus a share of the largest misfit, and the energy's fall with the share.
+  void lengthsAndTheirSettling() {
+    Setup s(1.02);
+    const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
+    const Eigen::VectorXd at = e.lengths(e.gather(s.toy.mesh.vertices));
+    Eigen::VectorXd values(Eigen::Index(s.lins.size())), targets = values;
+    for (std::size_t m = 0; m < s.lins.size(); ++m) {
+      values(Eigen::Index(m)) = s.lins[m].value;
+      targets(Eigen::Index(m)) = s.targets[m];
+    }
+    QVERIFY((at - values).cwiseAbs().maxCoeff() < 1e-9 * values.maxCoeff());
+    const double misfit = (values - targets).cwiseAbs().maxCoeff();
+    Eigen::VectorXd moved = values;
+    moved(1) += 0.5 * (1e-3 + 0.01 * misfit);
+    QVERIFY(e.lengthsSettled(values, moved, 10.0, 9.95, 1e-3, 0.01));
+    QVERIFY(!e.lengthsSettled(values, moved, 10.0, 9.8, 1e-3, 0.01)); // E fell by 2%
+    moved(1) = values(1) + 2.0 * (1e-3 + 0.01 * misfit);
+    QVERIFY(!e.lengthsSettled(values, moved, 10.0, 9.95, 1e-3, 0.01));
+    QVERIFY(!e.lengthsSettled(values.head(2), values, 10.0, 9.95, 1e-3, 0.01)); // sizes differ
   }
 
   void gatherAndScatterUseTheTouchedVertices() {

@@ -57,6 +57,25 @@ private slots:
       QVERIFY(energies[i] <= energies[i - 1]); // each accepted step decreases the energy
   }
 
+  // A convergence test ends the optimisation at the iterate it accepts, after the observer.
+  void aConvergenceTestStopsIt() {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(6);
+    TerminationCriteria c;
+    c.maxIterations = 500;
+    c.relativeEnergyTolerance = 0.0;
+    c.gradientTolerance = 0.0;
+    int observed = 0;
+    Eigen::VectorXd last;
+    const MinimiserReport r = minimiseLbfgs(
+        quartic, x, c, [&](int, const Eigen::VectorXd&, double) { ++observed; },
+        [&](const Eigen::VectorXd& at) {
+          last = at;
+          return observed == 4;
+        });
+    QCOMPARE(r.iterations, 4);
+    QVERIFY(x == last);
+  }
+
   void relativeChangeStopsEarlier() {
     const auto offset = [](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
       return 5.0 + quartic(x, g); // a minimum of 5, so the relative change goes to 0

@@ -2,6 +2,7 @@
 
 #include "FitTestSupport.h"
 #include "core/model/MeasurementInference.h"
+#include "core/model/ShapeSpace.h"
 #include "core/model/Training.h"
 
 #include <QtTest>
@@ -75,6 +76,38 @@ private slots:
       QVERIFY(r.mahalanobis > 0.0 && std::isfinite(r.mahalanobis));
       QCOMPARE(r.vertices.rows(), Eigen::Index(model_->vertexCount()));
     }
+  }
+
+  // Each stage is kept only if it fits the given targets at least as well (E_m linearised
+  // afresh at its result) as the one before, for every held-out subject and subset of targets,
+  // also in the paper's order (minimise, then clamp), which a small l makes undo stage 1.
+  void neverWorseThanFeatureAnalysis() {
+    int rejected = 0;
+    for (const bool withinBounds : {true, false})
+      for (const double l : {3.0, 0.3})
+        for (std::size_t s = 0; s < heldOut_.size(); ++s)
+          for (const int given : {2, 5, model_->measurementCount()}) {
+            Targets t(std::size_t(model_->measurementCount()));
+            for (int i = 0; i < given; ++i)
+              t[std::size_t(i)] = heldOutValues_[s](i);
+            PredictionParameters p;
+            p.l = l;
+            p.stage1WithinBounds = withinBounds;
+            const PredictionResult r = predictor_->predict(t, p);
+            QVERIFY(r.stage1.finalEnergy <= r.featureAnalysis.finalEnergy);
+            QVERIFY(r.stage2.finalEnergy <= r.stage1.finalEnergy);
+            if (r.stage1.rejected) {
+              ++rejected;
+              QVERIFY(r.stage1Vertices == r.featureAnalysisVertices);
+            }
+            if (r.stage2.rejected) QVERIFY(r.vertices == r.stage1Vertices);
+            // Within the bounds stage 1 stays inside |z| <= l (up to the basis' float rounding).
+            const Eigen::VectorXd z =
+                weightsOfShape(model_->shapeSpace, r.stage1Vertices).cwiseQuotient(model_->shapeSpace.sd);
+            QVERIFY2(z.cwiseAbs().maxCoeff() <= l * (1.0 + 1e-4),
+                     qPrintable(QString::number(z.cwiseAbs().maxCoeff())));
+          }
+    QVERIFY(rejected > 0); // the guard was exercised: the paper's clamp at l = 0.3 undoes stage 1
   }
 
   void methodsStopAfterTheirStage() {

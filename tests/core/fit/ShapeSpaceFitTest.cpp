@@ -141,7 +141,10 @@ private slots:
     }
     const double difference = (analytic - numeric).norm() / numeric.norm();
     QVERIFY2(difference < 1e-6, qPrintable(QString::number(difference)));
-    // the damping adds its share of the largest diagonal entry
+    // the damping adds its share of the largest diagonal entry; the scaled basis agrees
+    const ScaledBasis scaled = scaledBasis(k.space);
+    const Eigen::MatrixXd fast = ShapeSpaceFit(k.space, scaled, energy).curvature(z, 0.0);
+    QVERIFY((fast - analytic).norm() < 1e-5 * analytic.norm());
     const Eigen::MatrixXd damped = fit.curvature(z, 1e-3);
     QVERIFY(((damped - analytic) - 1e-3 * analytic.diagonal().maxCoeff() *
                                        Eigen::MatrixXd::Identity(z.size(), z.size()))
@@ -177,6 +180,74 @@ private slots:
     const double error = (measurer.measureAll(shapeOf(k.space, z)) - goal).cwiseAbs().maxCoeff();
     QVERIFY2(error < 0.05, qPrintable(QString::number(error)));
     QVERIFY2(iterations < 100, qPrintable(QString::number(iterations)));
+  }
+
+  // The row-major float basis gives the energies of the column-major double basis, to its
+  // rounding.
+  void theScaledBasisGivesTheSameEnergy() {
+    const KnownSpace k;
+    const test::ToyLayout layout = test::toyLayout(1500);
+    const Measurer measurer(k.base.faces, test::toyMeasurements(layout));
+    const Vertices at = shapeOf(k.space, Eigen::VectorXd::Zero(k.space.sd.size()));
+    std::vector<Linearisation> lins;
+    std::vector<double> targets;
+    for (int i = 0; i < measurer.count(); ++i) {
+      lins.push_back(measurer.linearise(i, at));
+      targets.push_back(lins.back().value * 1.02);
+    }
+    const MeasurementEnergy energy(lins, targets, at);
+    const ScaledBasis scaled = scaledBasis(k.space);
+    const ShapeSpaceFit exact(k.space, energy), fast(k.space, scaled, energy);
+    Eigen::VectorXd z(k.space.sd.size());
+    z << 0.3, -0.7, 0.2;
+    Eigen::VectorXd ge, gf;
+    const double e = exact.energy(z, ge), f = fast.energy(z, gf);
+    QVERIFY2(std::abs(e - f) < 1e-5 * e, qPrintable(QString("%1 vs %2").arg(e).arg(f)));
+    QVERIFY(test::relativeDifference(ge, gf) < 1e-5);
+    QVERIFY((exact.positions(z) - fast.positions(z)).cwiseAbs().maxCoeff() < 1e-3);
+  }
+
+  // Targets out of reach within |z| <= l: the bounded minimisation stays in the box and
+  // ends below its start; minimising without the bound and clamping afterwards (the paper's
+  // order) lands higher, here even above the start.
+  void staysWithinTheBoundAndBelowItsStart() {
+    const KnownSpace k;
+    const test::ToyLayout layout = test::toyLayout(1500);
+    MeasurementSet set = test::toyMeasurements(layout);
+    std::erase_if(set.measurements, [](const MeasurementDefinition& m) {
+      return m.name != "stature" && m.name != "waist" && m.name != "hip";
+    });
+    const Measurer measurer(k.base.faces, set);
+    // The weights of this shape are several standard deviations out (sd ~ 1 here).
+    const Eigen::VectorXd goal = measurer.measureAll(k.shapeWith({4.0, -3.0, 3.5}));
+    const double l = 1.0;
+    Eigen::VectorXd start = Eigen::VectorXd::Zero(k.space.sd.size());
+    const Vertices at = shapeOf(k.space, start);
+    std::vector<Linearisation> lins;
+    for (int i = 0; i < measurer.count(); ++i)
+      lins.push_back(measurer.linearise(i, at));
+    const MeasurementEnergy energy(lins, {goal.data(), goal.data() + goal.size()}, at);
+    const ShapeSpaceFit fit(k.space, energy);
+    TerminationCriteria criteria;
+    criteria.maxIterations = 200;
+    Eigen::VectorXd bounded = start, free = start;
+    fit.minimise(bounded, criteria, l);
+    fit.minimise(free, criteria);
+    QVERIFY(bounded.cwiseAbs().maxCoeff() <= l);
+    QVERIFY(bounded.cwiseAbs().maxCoeff() > l - 1e-9); // the bound is active
+    QVERIFY(free.cwiseAbs().maxCoeff() > l);
+    const Eigen::VectorXd clamped = free.cwiseMax(-l).cwiseMin(l);
+    QVERIFY(fit.energy(bounded) < fit.energy(start));
+    QVERIFY2(fit.energy(bounded) < fit.energy(clamped),
+             qPrintable(QString("%1 vs %2").arg(fit.energy(bounded)).arg(fit.energy(clamped))));
+    // At the bounded minimum no free component can lower the energy: the projected gradient
+    // vanishes relative to the gradient at the start.
+    Eigen::VectorXd g, g0;
+    fit.energy(bounded, g);
+    fit.energy(start, g0);
+    for (Eigen::Index i = 0; i < g.size(); ++i)
+      if (std::abs(bounded(i)) < l || g(i) * bounded(i) > 0.0)
+        QVERIFY2(std::abs(g(i)) < 1e-4 * g0.norm(), qPrintable(QString::number(g(i))));
   }
 
   void nothingToFitIsANoOp() {

@@ -97,7 +97,14 @@ private slots:
       lins.push_back(measurer.linearise(i, mesh.vertices));
       goal.push_back(lins.back().value * 1.01 + 1.0);
     }
-    const MeasurementEnergy energy(lins, goal, mesh.vertices);
+    // The height's floor guards are one-sided (no energy while the sole stays above the
+    // floor), which leaves the minimum flat along the sole: the solvers then agree on the
+    // energy but not on the point. The minimiser is compared on the smooth energy, and the
+    // energies with the guards.
+    std::vector<Linearisation> smooth = lins;
+    for (Linearisation& lin : smooth)
+      lin.floorGuard.clear();
+    const MeasurementEnergy energy(smooth, goal, mesh.vertices);
     const MeshTopology topology(mesh.faces);
     const SmoothnessEnergy smoothness(topology);
     const SmoothnessSolver solver(smoothness);
@@ -119,6 +126,17 @@ private slots:
     QVERIFY(moved > 0.5);
     QVERIFY2((gn - lb).rowwise().norm().maxCoeff() < 0.02 * moved, // the valley is flat
              qPrintable(QString::number((gn - lb).rowwise().norm().maxCoeff())));
+    const MeasurementEnergy guarded(lins, goal, mesh.vertices);
+    QVERIFY(guarded.terms().size() > energy.terms().size());
+    const VertexFit withGuards(topology, smoothness, &solver, guarded, mesh.vertices, 0.1);
+    Vertices gnGuarded = mesh.vertices, lbGuarded = mesh.vertices;
+    tight.maxIterations = 200;
+    const MinimiserReport c = withGuards.minimiseGaussNewton(gnGuarded, tight);
+    tight.maxIterations = 50000;
+    const MinimiserReport d = withGuards.minimiseLbfgs(lbGuarded, tight);
+    QVERIFY2(std::abs(c.energy - d.energy) < 1e-5 * c.energy,
+             qPrintable(QString("GN %1, L-BFGS %2").arg(c.energy, 0, 'g', 12)
+                            .arg(d.energy, 0, 'g', 12)));
   }
 
   void gaussNewtonConvergesFurtherThanLbfgsOnALargerMesh() {
