@@ -227,14 +227,25 @@ MinimiserReport VertexFit::minimiseGaussNewton(Vertices& x, const TerminationCri
   Vertices r, z, p, q, delta, trial;
   const auto& terms = energy_.terms();
   std::vector<char> assumeActive(terms.size(), 0);
-  // Preconditioned CG on H delta = -gradient.
-  const auto solveStep = [&](Step& step) {
-    delta.setZero(x.rows(), 3);
-    r = -gradient;
+  // Preconditioned CG on H delta = -gradient, from delta = 0 or (warm) from the current delta.
+  const auto solveStep = [&](Step& step, bool warm) {
+    if (warm) {
+      step.applyH(delta, q);
+      r = -gradient - q;
+    } else {
+      delta.setZero(x.rows(), 3);
+      r = -gradient;
+    }
     step.precondition(r, z);
     p = z;
     double rz = dot(r, z);
-    const double rz0 = rz;
+    // Relative to the right-hand side's own size, so that a warm start needs fewer iterations.
+    double rz0 = rz;
+    if (warm) {
+      Vertices z0;
+      step.precondition(gradient, z0);
+      rz0 = dot(gradient, z0);
+    }
     for (int k = 0; k < settings.maxCgIterations && rz > 0.0; ++k) {
       cancel.throwIfCancelled();
       step.applyH(p, q);
@@ -255,11 +266,23 @@ MinimiserReport VertexFit::minimiseGaussNewton(Vertices& x, const TerminationCri
     // A floor guard above the floor has neither residual nor curvature, so a step that does
     // not see it may push the sole through the floor, and the line search would then cut it
     // to almost nothing. So the guards such a step would make active are modelled as active
-    // and the step solved once more (an active-set prediction).
-    std::fill(assumeActive.begin(), assumeActive.end(), 0);
+    // and the step solved once more, warm started (an active-set prediction).
+    // The set carries over between iterations, so a sole held at the floor stays held, but a
+    // guard whose vertex is above the floor while the energy would rather raise it (the sign
+    // of its multiplier) is released.
+    {
+      const Vertices at = energy_.gather(x);
+      for (std::size_t e = 0; e < terms.size(); ++e) {
+        if (!assumeActive[e]) continue;
+        const int v = energy_.vertices()[std::size_t(terms[e].vertex[2])];
+        if (terms[e].axis.dot(energy_.difference(terms[e], at)) >= 0.0 &&
+            gradient.row(v).dot(terms[e].axis.transpose()) < 0.0)
+          assumeActive[e] = 0;
+      }
+    }
     for (int round = 0;; ++round) {
       Step step(*this, x, assumeActive);
-      solveStep(step);
+      solveStep(step, round > 0);
       if (round == 1) break;
       bool more = false;
       const Vertices moved = energy_.gather(x + delta);
