@@ -311,8 +311,8 @@ SegmentShape thigh(const Skeleton& k) {
                                  {50, 84, 98, 112, 9, 2, 0.1},
                                  {120, 80, 96, 104, 7, 2, 0.1},
                                  {250, 66, 76, 72, 3, 0, 0.1},
-                                 {330, 60, 66, 62, 0, 0, 0.1},
-                                 {l, 52, 52, 54, 0, 0, 0.1},
+                                 {330, 61, 66, 62, -3, 0, 0.1}, // vastus medialis above the knee
+                                 {l, 51, 52, 54, 0, 0, 0.1},
                                  {l + 35, 40, 40, 42, 0, 0, 0.1}});
   seg.core.capBlend = 14.0;
   add(seg, seg.core, 0.0);
@@ -327,13 +327,15 @@ SegmentShape lowerLeg(const Skeleton& k, const ShapeFeatures& features) {
   const Vec3 axis = k.ankle - k.knee;
   const double l = axis.norm();
   const Frame frame = limbFrame(k.knee, axis, Vec3::UnitZ());
+  // The calf: the gastrocnemius bulges back and, more, inwards (its medial head is the larger
+  // and lower), then tapers fast to a slim Achilles region above the ankle.
   seg.core = makeSection(frame, {{-36, 40, 40, 42, 0, 0, 0.1},
-                                 {0, 51, 52, 50, 0, 0, 0.1},
-                                 {60, 56, 52, 66, -2, -2, 0.1},
-                                 {105, 58, 52, 74, -3, -4, 0.1},
-                                 {170, 48, 44, 60, -2, -4, 0.1},
-                                 {260, 36, 36, 40, 0, -2, 0.1},
-                                 {330, 34, 36, 36, 0, 0, 0.1},
+                                 {0, 50, 52, 50, 0, 0, 0.1},
+                                 {60, 56, 51, 68, -4, -3, 0.1},
+                                 {110, 59, 51, 77, -6, -5, 0.1},
+                                 {175, 47, 43, 60, -4, -5, 0.1},
+                                 {250, 36, 36, 40, -1, -2, 0.1},
+                                 {330, 32, 35, 34, 0, 0, 0.1},
                                  {l, 33, 36, 36, 0, 0, 0.1},
                                  {l + 20, 27, 30, 30, 0, 0, 0.1}});
   seg.core.capBlend = 12.0;
