@@ -226,7 +226,9 @@ BodyFitter::BodyFitter(const BodyTemplate& t)
     for (int u : topology.neighbours(v))
       if (segmentOf[std::size_t(u)] == index(Segment::Torso)) armpit = std::min(armpit, t.mesh.vertices(v, 1));
   }
-  armpit -= 50.0;
+  // From 75 mm below it, about the chest girth's level on the template (the armpit is 71 mm
+  // above the chest point): higher up, arm and chest wall are close by design.
+  armpit -= 75.0;
   double edge = 0;
   for (int f = 0; f < t.mesh.faceCount(); ++f)
     edge += (t.mesh.vertices.row(t.mesh.faces(f, 0)) - t.mesh.vertices.row(t.mesh.faces(f, 1))).norm();
