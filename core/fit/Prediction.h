@@ -79,11 +79,12 @@ struct StageReport {
   double milliseconds = 0.0;    // wall clock
   double cpuMilliseconds = 0.0; // CPU time of the predicting thread: holds on a busy machine
   int iterations = 0; // summed over the relinearisations
-  // E_m of the given targets, linearised afresh at the stage's result: the measure by which
-  // each stage must do at least as well as the one before.
-  double finalEnergy = 0.0;
-  // The stage's own result fit the targets worse (higher finalEnergy) than its start, which
-  // was kept instead: the pipeline is never worse than feature analysis alone.
+  double finalEnergy = 0.0; // of the last optimisation
+  // Sum over the given targets of (achieved - target)^2 at the stage's result, mm^2: each stage
+  // must do at least as well as the one before.
+  double misfit = 0.0;
+  // The stage's own result had a higher misfit than its start, which was kept instead: the
+  // pipeline is never worse than feature analysis alone.
   bool rejected = false;
 };
 

@@ -82,7 +82,11 @@ void checkParameters(const PredictionParameters& p) {
 struct Measured {
   std::vector<Linearisation> linearisations; // all measurements, model order
   Eigen::VectorXd values;
-  double energy = 0.0; // E_m of the given targets, linearised here
+  // Sum over the given targets of (value - target)^2, mm^2: the misfit by which a stage must do
+  // at least as well as the one before. Not E_m, which weighs a measurement by the square of
+  // its segments' lengths, so that a stature 0.1 mm closer outweighed an arm girth (a
+  // composite of short path segments) 200 mm off on the built-in population.
+  double misfit = 0.0;
 };
 
 } // namespace
@@ -143,8 +147,8 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
       out.linearisations.push_back(measurer.linearise(i, at));
       out.values(i) = out.linearisations.back().value;
     }
-    const MeasurementEnergy e = energyOf(out.linearisations, at);
-    out.energy = e.value(e.gather(at));
+    for (std::size_t g = 0; g < given.size(); ++g)
+      out.misfit += std::pow(out.values(given[g]) - givenValues[g], 2);
     return out;
   };
 
@@ -166,8 +170,8 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   result.featureAnalysisVertices = *shape;
   result.featureAnalysis.milliseconds = millisecondsSince(start);
   result.featureAnalysis.cpuMilliseconds = threadCpuMs() - cpuStart;
-  result.featureAnalysis.finalEnergy = fa.energy;
-  report(Stage::FeatureAnalysis, 0, 0, fa.energy, shape, true);
+  result.featureAnalysis.misfit = fa.misfit;
+  report(Stage::FeatureAnalysis, 0, 0, 0.0, shape, true);
 
   const bool fit = !given.empty();
   const Measured* previous = &fa;
@@ -179,6 +183,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     const Eigen::VectorXd zFa = z;
     Vertices current = *shape;
     int iterations = 0;
+    double stage1Energy = 0.0;
     const double bound = parameters.stage1WithinBounds
                              ? parameters.l
                              : std::numeric_limits<double>::infinity();
@@ -198,13 +203,14 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
             report(Stage::Stage1, r, iteration, e, shape, false);
           });
       iterations += done.iterations;
+      stage1Energy = done.energy;
       if (r + 1 < parameters.s) current = shapeOf(z);
     }
     z = clampWeights(z, parameters.l); // a no-op within the bounds; the paper's clamp without
     shape = std::make_shared<const Vertices>(shapeOf(z));
     stage1 = measure(*shape);
     // Kept only if it fits the targets at least as well as feature analysis did.
-    if (stage1.energy > fa.energy) {
+    if (stage1.misfit > fa.misfit) {
       result.stage1.rejected = true;
       z = zFa;
       shape = std::make_shared<const Vertices>(result.featureAnalysisVertices);
@@ -212,7 +218,8 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     }
     previous = &stage1;
     result.stage1.iterations = iterations;
-    result.stage1.finalEnergy = stage1.energy;
+    result.stage1.finalEnergy = stage1Energy;
+    result.stage1.misfit = stage1.misfit;
     result.stage1.milliseconds = millisecondsSince(start);
     result.stage1.cpuMilliseconds = threadCpuMs() - cpuStart;
     report(Stage::Stage1, parameters.s - 1, iterations, result.stage1.finalEnergy, shape, true);
@@ -233,6 +240,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     const Vertices reference = *shape;
     Vertices x = reference;
     int iterations = 0;
+    double stage2Energy = 0.0;
     for (int r = 0; r < parameters.s; ++r) {
       cancel.throwIfCancelled();
       const MeasurementEnergy energy =
@@ -253,17 +261,19 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
           solver ? stage.minimiseGaussNewton(x, stop, observer, cancel)
                  : stage.minimiseLbfgs(x, stop, observer);
       iterations += done.iterations;
+      stage2Energy = done.energy;
     }
     Measured final = measure(x);
     // Kept only if it fits the targets at least as well as the stage-1 shape.
-    if (final.energy > previous->energy) {
+    if (final.misfit > previous->misfit) {
       result.stage2.rejected = true;
       x = reference;
       final = *previous;
     }
     shape = std::make_shared<const Vertices>(std::move(x));
     result.stage2.iterations = iterations;
-    result.stage2.finalEnergy = final.energy;
+    result.stage2.finalEnergy = stage2Energy;
+    result.stage2.misfit = final.misfit;
     result.stage2.milliseconds = millisecondsSince(start);
     result.stage2.cpuMilliseconds = threadCpuMs() - cpuStart;
     for (int i = 0; i < count; ++i)

@@ -78,8 +78,8 @@ private slots:
     }
   }
 
-  // Each stage is kept only if it fits the given targets at least as well (E_m linearised
-  // afresh at its result) as the one before, for every held-out subject and subset of targets,
+  // Each stage is kept only if it fits the given targets at least as well (sum of squared
+  // errors) as the one before, for every held-out subject and subset of targets,
   // also in the paper's order (minimise, then clamp), which a small l makes undo stage 1.
   void neverWorseThanFeatureAnalysis() {
     int rejected = 0;
@@ -94,8 +94,18 @@ private slots:
             p.l = l;
             p.stage1WithinBounds = withinBounds;
             const PredictionResult r = predictor_->predict(t, p);
-            QVERIFY(r.stage1.finalEnergy <= r.featureAnalysis.finalEnergy);
-            QVERIFY(r.stage2.finalEnergy <= r.stage1.finalEnergy);
+            double faMisfit = 0.0, stage1Misfit = 0.0, finalMisfit = 0.0;
+            for (int i = 0; i < given; ++i) {
+              const MeasurementOutcome& o = r.measurements[std::size_t(i)];
+              faMisfit += std::pow(o.afterFeatureAnalysis - o.target, 2);
+              stage1Misfit += std::pow(o.afterStage1 - o.target, 2);
+              finalMisfit += std::pow(o.error(), 2);
+            }
+            QVERIFY(std::abs(r.featureAnalysis.misfit - faMisfit) <= 1e-9 * (1.0 + faMisfit));
+            QVERIFY(std::abs(r.stage1.misfit - stage1Misfit) <= 1e-9 * (1.0 + stage1Misfit));
+            QVERIFY(std::abs(r.stage2.misfit - finalMisfit) <= 1e-9 * (1.0 + finalMisfit));
+            QVERIFY(stage1Misfit <= faMisfit);
+            QVERIFY(finalMisfit <= stage1Misfit);
             if (r.stage1.rejected) {
               ++rejected;
               QVERIFY(r.stage1Vertices == r.featureAnalysisVertices);
