@@ -155,8 +155,11 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
   if (heldOut < 1 || std::size_t(heldOut) + 2 > set.subjects.size())
     throw UsageError("--held-out must be at least 1 and leave 2 subjects to train on");
   std::vector<Vertices> test;
-  for (int i = 0; i < heldOut; ++i)
+  std::vector<std::string> heldOutIds;
+  for (int i = 0; i < heldOut; ++i) {
     test.push_back(std::move(set.subjects[std::size_t(i)].vertices));
+    heldOutIds.push_back(set.subjects[std::size_t(i)].id);
+  }
   set.subjects.erase(set.subjects.begin(), set.subjects.begin() + heldOut);
   std::fprintf(stderr, "training on %zu subjects of %s...\n", set.subjects.size(),
                set.name.c_str());
@@ -171,7 +174,15 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
   std::vector<double> methodTotal(3, 0.0);
   int fullWorse = 0, pairs = 0;
   std::map<std::string, Stat> full; // per measurement, method full
-  for (const Vertices& v : test) {
+  struct Pair {
+    double error = 0, fa = 0;
+    int subject = 0;
+    std::size_t measurement = 0;
+  };
+  std::vector<std::vector<Pair>> byMethod(3); // every (subject, measurement) pair per method
+  std::vector<Pair> worse;                    // pairs where full is worse than fa
+  for (std::size_t subject = 0; subject < test.size(); ++subject) {
+    const Vertices& v = test[subject];
     const Eigen::VectorXd values = measurer.measureAll(v);
     Targets t(std::size_t(values.size()));
     for (Eigen::Index i = 0; i < values.size(); ++i)
@@ -187,13 +198,17 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
         s.max = std::max(s.max, e);
         ++s.n;
         if (m == Method::FeatureAnalysis) fa[i] = e;
+        byMethod[std::size_t(m)].push_back({e, fa[i], int(subject), i});
         if (m == Method::Full) {
           Stat& f = full[model->measurementSet.measurements[i].name];
           f.sum += e;
           f.max = std::max(f.max, e);
           ++f.n;
           ++pairs;
-          fullWorse += e > fa[i] + 1e-9;
+          if (e > fa[i] + 1e-9) {
+            ++fullWorse;
+            worse.push_back({e, fa[i], int(subject), i});
+          }
         }
       }
     }
@@ -209,6 +224,20 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
                 s.sum / s.n, s.max);
   std::printf("\nfull worse than fa for %d of %d (subject, measurement) pairs\n", fullWorse,
               pairs);
+  const auto& definitions = model->measurementSet.measurements;
+  for (const Pair& w : worse)
+    std::printf("  subject %s %-32s full %9.4f  fa %9.4f\n",
+                heldOutIds[std::size_t(w.subject)].c_str(), definitions[w.measurement].name.c_str(),
+                w.error, w.fa);
+  for (const Method m : {Method::FeatureAnalysis, Method::Pca, Method::Full}) {
+    std::vector<Pair>& all = byMethod[std::size_t(m)];
+    std::sort(all.begin(), all.end(),
+              [](const Pair& a, const Pair& b) { return a.error > b.error; });
+    std::printf("\n%s, largest (subject, measurement) errors (mm):\n", names[int(m)]);
+    for (std::size_t i = 0; i < std::min<std::size_t>(4, all.size()); ++i)
+      std::printf("  subject %s %-32s %9.4f\n", heldOutIds[std::size_t(all[i].subject)].c_str(),
+                  definitions[all[i].measurement].name.c_str(), all[i].error);
+  }
   std::vector<std::pair<double, std::string>> worst;
   for (const auto& [name, f] : full)
     worst.emplace_back(f.max, name);
