@@ -4,5 +4,5 @@ mensura_add_test(MakeHumanAdultSamplerTest SOURCES MakeHumanAdultSamplerTest.cpp
 mensura_add_test(MakeHumanHm08Test SOURCES MakeHumanHm08Test.cpp TIMEOUT 600)
 mensura_add_test(MakeHumanImporterTest SOURCES MakeHumanImporterTest.cpp TIMEOUT 900)
 mensura_add_test(SynthAnsurStatisticsTest SOURCES SynthAnsurStatisticsTest.cpp)
-mensura_add_test(SynthPopulationTest SOURCES SynthPopulationTest.cpp TIMEOUT 600)
-mensura_add_test(SynthTemplateLandmarksTest SOURCES SynthTemplateLandmarksTest.cpp TIMEOUT 600)
+mensura_add_test(SynthPopulationTest SOURCES SynthPopulationTest.cpp ExtremeScores.h TIMEOUT 600)
+mensura_add_test(SynthTemplateLandmarksTest SOURCES SynthTemplateLandmarksTest.cpp ExtremeScores.h TIMEOUT 600)

@@ -9,6 +9,7 @@
 #include "core/population/synthetic/MeshIntersections.h"
 
 #include "core/io/TrainingSetFile.h"
+#include "tests/core/population/ExtremeScores.h"
 
 #include <QProcess>
 #include <QTemporaryDir>
@@ -49,26 +50,6 @@ int componentCount(const TriangleMesh& mesh) {
 
 std::vector<std::array<int, 2>> selfIntersections(const Vertices& v, const Faces& f) {
   return intersectingTriangles(v, f);
-}
-
-// The extremes the fitter must handle: every standard score at +-3 for lengths and girths,
-// in the combinations that bring limbs together (short and heavy) or thin them (tall and
-// slender), plus the all-large and all-small bodies.
-std::vector<std::pair<std::string, Eigen::VectorXd>> extremeScores() {
-  const auto& columns = ansurStatisticsColumns();
-  const auto isGirth = [](const std::string& c) {
-    return c.find("circumference") != std::string::npos || c.find("breadth") != std::string::npos ||
-           c.find("depth") != std::string::npos;
-  };
-  std::vector<std::pair<std::string, Eigen::VectorXd>> out;
-  for (const auto& [name, length, girth] :
-       {std::tuple{"short and heavy", -3.0, 3.0}, std::tuple{"tall and slender", 3.0, -3.0},
-        std::tuple{"large", 3.0, 3.0}, std::tuple{"small", -3.0, -3.0}}) {
-    Eigen::VectorXd z(Eigen::Index(columns.size()));
-    for (std::size_t c = 0; c < columns.size(); ++c) z[Eigen::Index(c)] = isGirth(columns[c]) ? girth : length;
-    out.emplace_back(name, z);
-  }
-  return out;
 }
 
 // faceSegment: in, per face its segment, to name where the intersections are
@@ -168,7 +149,7 @@ private slots:
     const BodyFitter fitter(*t);
     const Measurer measurer(t->mesh.faces, t->measurementSet);
     for (Sex sex : {Sex::Female, Sex::Male})
-      for (const auto& [name, scores] : extremeScores()) {
+      for (const auto& [name, scores] : testing::extremeScores()) {
         const std::string what = std::string(makehuman::toString(sex)) + ", " + name;
         FitReport report;
         const BodyTargets targets = SubjectSampler::targetsFor(sex, scores);

@@ -10,6 +10,8 @@
 #include "core/mesh/MeshTopology.h"
 #include "core/population/synthetic/BodyTemplate.h"
 
+#include "tests/core/population/ExtremeScores.h"
+
 #include <QtTest>
 
 #include <cmath>
@@ -42,24 +44,6 @@ std::string sliceProblems(const MeasurementSet& set, const MeshTopology& topolog
                 (chains.empty() || !chains.front().closed ? ", open" : "") + ";";
   }
   return problems;
-}
-
-// The +-3 SD bodies of SynthPopulationTest: lengths and girths at opposite or equal extremes.
-std::vector<std::pair<std::string, Eigen::VectorXd>> extremeScores() {
-  const auto& columns = ansurStatisticsColumns();
-  const auto isGirth = [](const std::string& c) {
-    return c.find("circumference") != std::string::npos || c.find("breadth") != std::string::npos ||
-           c.find("depth") != std::string::npos;
-  };
-  std::vector<std::pair<std::string, Eigen::VectorXd>> out;
-  for (const auto& [name, length, girth] :
-       {std::tuple{"short and heavy", -3.0, 3.0}, std::tuple{"tall and slender", 3.0, -3.0},
-        std::tuple{"large", 3.0, 3.0}, std::tuple{"small", -3.0, -3.0}}) {
-    Eigen::VectorXd z(Eigen::Index(columns.size()));
-    for (std::size_t c = 0; c < columns.size(); ++c) z[Eigen::Index(c)] = isGirth(columns[c]) ? girth : length;
-    out.emplace_back(name, z);
-  }
-  return out;
 }
 
 } // namespace
@@ -130,7 +114,7 @@ private slots:
       cases.push_back({"subject " + std::to_string(i), sampler.subject(i, sex).targets, 0.01});
     }
     for (Sex sex : {Sex::Female, Sex::Male})
-      for (const auto& [name, scores] : extremeScores())
+      for (const auto& [name, scores] : testing::extremeScores())
         cases.push_back({std::string(makehuman::toString(sex)) + " " + name,
                          SubjectSampler::targetsFor(sex, scores), 0.03});
     std::string problems;
