@@ -36,8 +36,9 @@ ShapeSpaceVerdict ShapeSpaceCheck::check(const Vertices& vertices, double l) con
                                 .cwiseQuotient(model_.shapeSpace.sd.head(checked_));
   v.largestWeight = z.size() > 0 ? z.cwiseAbs().maxCoeff() : 0.0;
   v.roughness = laplacianEnergy(topology_, vertices);
-  // The clamp puts weights at exactly l; rounding in the projection must not count as past it.
-  v.pastL = v.largestWeight > l * (1.0 + 1e-9);
+  // The clamp puts weights at exactly l, and predictions rebuild the shape from a float basis
+  // (core/model/ScaledBasis, relative rounding ~1e-7): neither may count as past l.
+  v.pastL = v.largestWeight > l * (1.0 + 1e-5);
   v.tooRough = v.roughness > roughnessLimit_;
   return v;
 }

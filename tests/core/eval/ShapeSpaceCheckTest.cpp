@@ -60,6 +60,12 @@ private slots:
     // Exactly at the clamp is inside (feature analysis and stage 1 put weights there).
     w(0) = 3.0 * model_.shapeSpace.sd(0);
     QVERIFY(!check.check(shapeFromWeights(model_.shapeSpace, w), 3.0).pastL);
+    // So is a weight at the clamp rebuilt through a float basis (rounding ~1e-7 relative):
+    // counted as past l, it made 88 % of feature analysis's S_meas bodies "outside".
+    w(0) = 3.0 * (1.0 + 1e-6) * model_.shapeSpace.sd(0);
+    QVERIFY(!check.check(shapeFromWeights(model_.shapeSpace, w), 3.0).pastL);
+    w(0) = 3.0 * 1.001 * model_.shapeSpace.sd(0);
+    QVERIFY(check.check(shapeFromWeights(model_.shapeSpace, w), 3.0).pastL);
   }
 
   void aRoughBodyIsOutside() {
