@@ -206,7 +206,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
       stage1Energy = done.energy;
       if (r + 1 < parameters.s) current = shapeOf(z);
     }
-    z = clampWeights(z, parameters.l); // a no-op within the bounds; the paper's clamp without
+    z = clampWeights(z, parameters.l); // the paper's clamp (§4.1); a no-op within the bounds
     shape = std::make_shared<const Vertices>(shapeOf(z));
     stage1 = measure(*shape);
     // Kept only if it fits the targets at least as well as feature analysis did.
