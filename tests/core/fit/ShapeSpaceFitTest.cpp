@@ -45,6 +45,15 @@ struct KnownSpace {
 Vertices shapeOf(const ShapeSpace& space, const Eigen::VectorXd& z) {
   return shapeFromWeights(space, z.cwiseProduct(space.sd));
 }
+
+// Stature, waist and hip of the toy layout: three measurements that pin the three modes down.
+MeasurementSet threeModeMeasurements() {
+  MeasurementSet set = test::toyMeasurements(test::toyLayout(1500));
+  std::erase_if(set.measurements, [](const MeasurementDefinition& m) {
+    return m.name != "stature" && m.name != "waist" && m.name != "hip";
+  });
+  return set;
+}
 } // namespace
 
 class ShapeSpaceFitTest : public QObject {
@@ -83,12 +92,7 @@ private slots:
 
   void findsTheKnownShapeFromItsMeasurements() {
     const KnownSpace k;
-    const test::ToyLayout layout = test::toyLayout(1500);
-    MeasurementSet set = test::toyMeasurements(layout);
-    // stature, waist and hip pin the three modes down
-    std::erase_if(set.measurements, [](const MeasurementDefinition& m) {
-      return m.name != "stature" && m.name != "waist" && m.name != "hip";
-    });
+    const MeasurementSet set = threeModeMeasurements();
     const Measurer measurer(k.base.faces, set);
     const Vertices target = k.shapeWith({1.0, -0.5, 0.8});
     const Eigen::VectorXd goal = measurer.measureAll(target);
@@ -156,11 +160,7 @@ private slots:
   // the targets well inside the iteration cap.
   void meetsMixedTargetsWithinThePapersIterationCap() {
     const KnownSpace k;
-    const test::ToyLayout layout = test::toyLayout(1500);
-    MeasurementSet set = test::toyMeasurements(layout);
-    std::erase_if(set.measurements, [](const MeasurementDefinition& m) {
-      return m.name != "stature" && m.name != "waist" && m.name != "hip";
-    });
+    const MeasurementSet set = threeModeMeasurements();
     const Measurer measurer(k.base.faces, set);
     const Eigen::VectorXd goal = measurer.measureAll(k.shapeWith({-1.2, 0.9, -0.6}));
     Eigen::VectorXd z = Eigen::VectorXd::Zero(k.space.sd.size());
@@ -212,11 +212,7 @@ private slots:
   // order) lands higher, here even above the start.
   void staysWithinTheBoundAndBelowItsStart() {
     const KnownSpace k;
-    const test::ToyLayout layout = test::toyLayout(1500);
-    MeasurementSet set = test::toyMeasurements(layout);
-    std::erase_if(set.measurements, [](const MeasurementDefinition& m) {
-      return m.name != "stature" && m.name != "waist" && m.name != "hip";
-    });
+    const MeasurementSet set = threeModeMeasurements();
     const Measurer measurer(k.base.faces, set);
     // The weights of this shape are several standard deviations out (sd ~ 1 here).
     const Eigen::VectorXd goal = measurer.measureAll(k.shapeWith({4.0, -3.0, 3.5}));
