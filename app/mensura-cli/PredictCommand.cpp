@@ -54,6 +54,7 @@ PredictionParameters parameters(const CommandLine& cl) {
   if (p.s < 1) throw UsageError("--s must be at least 1");
   p.maxIterations = cl.integer("iterations");
   if (p.maxIterations < 0) throw UsageError("--iterations must not be negative");
+  if (cl.given("paper-stop")) p.lengthTolerance = p.misfitShare = 0.0;
   return p;
 }
 
@@ -68,6 +69,8 @@ JsonValue reportOf(const Model& model, const PredictionParameters& p, const Pred
   par.set("lambda", p.lambda);
   par.set("s", p.s);
   par.set("maxIterations", p.maxIterations);
+  par.set("lengthTolerance", p.lengthTolerance);
+  par.set("misfitShare", p.misfitShare);
   par.set("stage2Solver", p.stage2Solver == Stage2Solver::GaussNewton ? "gauss-newton" : "lbfgs");
   doc.set("units", "mm");
   JsonValue& list = doc.set("measurements", JsonValue::array());
@@ -201,6 +204,8 @@ int runPredict(int argc, char** argv) {
       .option("s", "S", "relinearisations (paths, hulls) per stage", "3")
       .option("iterations", "N", "iteration limit per optimisation", "100")
       .option("solver", "gn|lbfgs", "stage 2: Gauss-Newton or the paper's L-BFGS", "gn")
+      .flag("paper-stop", "stop by the paper's criteria (4.3) alone, without the test that ends "
+                          "a stage once its lengths no longer move")
       .option("report", "R.json", "write the per-measurement and per-stage report")
       .option("threads", "N", "with --all: parallel predictions; 0 = one per core", "0")
       .flag("quiet", "print nothing but errors");

@@ -92,6 +92,25 @@ private slots:
       QVERIFY(root.get("stages").get(stage).get("ms").asNumber() >= 0.0);
   }
 
+  void paperStopLeavesOnlyThePapersCriteria() {
+    writeText(file("c2.json"), R"({"units":"mm","values":{"stature":1200}})");
+    for (const bool paper : {false, true}) {
+      QStringList args{"predict", "--model", model_, "--measurements", file("c2.json"), "--out",
+                       file("c2.ply"), "--report", file("stop.json"), "--quiet"};
+      if (paper) args << "--paper-stop";
+      const Run run = cli(args);
+      QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+      const JsonDocument report = readJsonFile(file("stop.json").toStdString());
+      const JsonNode par = report.root().get("parameters");
+      QCOMPARE(par.get("lengthTolerance").asNumber(), paper ? 0.0 : 1e-3);
+      QCOMPARE(par.get("misfitShare").asNumber(), paper ? 0.0 : 0.01);
+      const JsonNode list = report.root().get("measurements");
+      for (std::size_t i = 0; i < list.size(); ++i)
+        if (list.at(i).get("name").asString() == "stature")
+          QVERIFY(list.at(i).get("absError").asNumber() < 0.05);
+    }
+  }
+
   void unknownMeasurementListsTheValidNames() {
     const Run run = predictFrom(R"({"units":"mm","values":{"statur":1200}})");
     checkOneLineError(run, file("m.json"), "\"values.statur\" is not a measurement of this model");
