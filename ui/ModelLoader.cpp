@@ -9,6 +9,7 @@
 #include <QCryptographicHash>
 #include <QDir>
 #include <QDirIterator>
+#include <QFile>
 #include <QFileInfo>
 
 namespace mensura::ui {
@@ -36,6 +37,14 @@ ModelLoader::~ModelLoader() {
 
 void ModelLoader::cancel() {
   if (cancel_) cancel_->cancel();
+}
+
+void ModelLoader::removeStaleBuiltInCaches(const QString& kept) {
+  const QFileInfo keep(kept);
+  QDir dir = keep.absoluteDir();
+  for (const QFileInfo& f : dir.entryInfoList({QString("builtin-*") + modelFileExtension},
+                                              QDir::Files))
+    if (f.fileName() != keep.fileName()) QFile::remove(f.absoluteFilePath());
 }
 
 QString ModelLoader::cacheFile(const ModelSource& source) const {
@@ -113,6 +122,7 @@ void ModelLoader::run(ModelSource source, QString cache, CancellationToken cance
         try {
           QDir().mkpath(QFileInfo(cache).absolutePath());
           writeModel(cache.toStdString(), *model);
+          if (source.kind == ModelSource::Kind::BuiltIn) removeStaleBuiltInCaches(cache);
         } catch (const std::exception& e) {
           qWarning("could not cache the model: %s", e.what());
         }

@@ -40,6 +40,11 @@ public:
   // The cache file a source would use (empty when there is no cache or no stable key).
   QString cacheFile(const ModelSource& source) const;
 
+  // Removes the built-in population's other cached models beside `kept` (each version of the
+  // generator or of Mensura has its own key, and each file is ~70 MB). Training-set caches
+  // stay: several sets can be in use. kept: in, the cache file just written.
+  static void removeStaleBuiltInCaches(const QString& kept);
+
 signals:
   void progress(QString step, int done, int total);
   void loaded(std::shared_ptr<const mensura::ui::LoadedModel> model, bool fromCache);
