@@ -54,6 +54,19 @@ MeasurementSet threeModeMeasurements() {
   });
   return set;
 }
+
+// E_m linearised at the mean shape, every toy measurement's target 2 % longer than there.
+MeasurementEnergy twoPercentLongerAtTheMean(const KnownSpace& k) {
+  const Measurer measurer(k.base.faces, test::toyMeasurements(test::toyLayout(1500)));
+  const Vertices at = shapeOf(k.space, Eigen::VectorXd::Zero(k.space.sd.size()));
+  std::vector<Linearisation> lins;
+  std::vector<double> targets;
+  for (int i = 0; i < measurer.count(); ++i) {
+    lins.push_back(measurer.linearise(i, at));
+    targets.push_back(lins.back().value * 1.02);
+  }
+  return MeasurementEnergy(lins, targets, at);
+}
 } // namespace
 
 class ShapeSpaceFitTest : public QObject {
@@ -61,16 +74,7 @@ class ShapeSpaceFitTest : public QObject {
 private slots:
   void gradientAgreesWithFiniteDifferences() {
     const KnownSpace k;
-    const test::ToyLayout layout = test::toyLayout(1500);
-    const Measurer measurer(k.base.faces, test::toyMeasurements(layout));
-    const Vertices at = shapeOf(k.space, Eigen::VectorXd::Zero(k.space.sd.size()));
-    std::vector<Linearisation> lins;
-    std::vector<double> targets;
-    for (int i = 0; i < measurer.count(); ++i) {
-      lins.push_back(measurer.linearise(i, at));
-      targets.push_back(lins.back().value * 1.02);
-    }
-    const MeasurementEnergy energy(lins, targets, at);
+    const MeasurementEnergy energy = twoPercentLongerAtTheMean(k);
     const ShapeSpaceFit fit(k.space, energy);
     Eigen::VectorXd z(k.space.sd.size());
     z << 0.3, -0.7, 0.2;
@@ -186,16 +190,7 @@ private slots:
   // rounding.
   void theScaledBasisGivesTheSameEnergy() {
     const KnownSpace k;
-    const test::ToyLayout layout = test::toyLayout(1500);
-    const Measurer measurer(k.base.faces, test::toyMeasurements(layout));
-    const Vertices at = shapeOf(k.space, Eigen::VectorXd::Zero(k.space.sd.size()));
-    std::vector<Linearisation> lins;
-    std::vector<double> targets;
-    for (int i = 0; i < measurer.count(); ++i) {
-      lins.push_back(measurer.linearise(i, at));
-      targets.push_back(lins.back().value * 1.02);
-    }
-    const MeasurementEnergy energy(lins, targets, at);
+    const MeasurementEnergy energy = twoPercentLongerAtTheMean(k);
     const ScaledBasis scaled = scaledBasis(k.space);
     const ShapeSpaceFit exact(k.space, energy), fast(k.space, scaled, energy);
     Eigen::VectorXd z(k.space.sd.size());
