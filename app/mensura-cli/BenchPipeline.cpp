@@ -263,6 +263,7 @@ int runBenchPipeline(int argc, char** argv) {
       .option("repeats", "R", "timed predictions per case (after one warm-up)", "5")
       .option("solver", "gn|lbfgs", "stage-2 solver", "gn")
       .option("method", "fa|pca|full", "stages to run", "full")
+      .flag("paper-stop", "stop by the paper's criteria (4.3) alone, as predict --paper-stop")
       .option("model", "MODEL", "time this trained model instead (targets: its training rows)")
       .option("set", "DIR", "accuracy instead of speed: train on this set without its first\n"
                             "--held-out subjects and report the errors on those, per method")
@@ -275,6 +276,7 @@ int runBenchPipeline(int argc, char** argv) {
   p.stage2Solver = cl.text("solver") == "lbfgs" ? Stage2Solver::Lbfgs : Stage2Solver::GaussNewton;
   const std::string method = cl.text("method");
   p.method = method == "fa" ? Method::FeatureAnalysis : method == "pca" ? Method::Pca : Method::Full;
+  if (cl.given("paper-stop")) p.lengthTolerance = p.misfitShare = 0.0;
   if (cl.given("set")) return runAccuracy(cl.text("set"), cl.integer("held-out"), p);
 
   std::vector<Case> cases;

@@ -8,6 +8,7 @@
 #include "core/measure/Measurer.h"
 #include "core/mesh/MeshTopology.h"
 #include "core/model/FeatureAnalysis.h"
+#include "core/model/FeatureAnalysisShape.h"
 #include "core/model/MeasurementInference.h"
 #include "core/model/ScaledBasis.h"
 #include "core/model/ShapeSpace.h"
@@ -30,11 +31,12 @@ struct Predictor::Impl {
   mutable std::once_flag solverOnce;
   mutable std::unique_ptr<SmoothnessSolver> solver;
   ScaledBasis scaled; // A diag(sd), row-major: stage 1 gathers its rows, shapeOf multiplies
+  FeatureAnalysisShape featureAnalysisShape; // measurements to vertices, composed through scaled
 
   explicit Impl(std::shared_ptr<const Model> m)
       : model(std::move(m)), measurer(model->faces, model->measurementSet),
         topology(model->faces, model->vertexCount()), smoothness(topology),
-        scaled(scaledBasis(model->shapeSpace)) {}
+        scaled(scaledBasis(model->shapeSpace)), featureAnalysisShape(*model, scaled) {}
 
   Vertices shapeOf(const Eigen::VectorXd& z) const {
     return shapeFromNormalised(model->shapeSpace, scaled, z);
@@ -157,9 +159,10 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   auto start = Clock::now();
   double cpuStart = threadCpuMs();
   const InferredMeasurements inferred = inferMeasurements(m.measurementStatistics, targets);
-  Eigen::VectorXd z = clampWeights(normalisedWeights(m.featureAnalysis, inferred.values),
-                                   parameters.l);
-  auto shape = std::make_shared<const Vertices>(shapeOf(z));
+  const Eigen::VectorXd unclamped = normalisedWeights(m.featureAnalysis, inferred.values);
+  Eigen::VectorXd z = clampWeights(unclamped, parameters.l);
+  auto shape = std::make_shared<const Vertices>(
+      featureAnalysisShape.shape(scaled, inferred.values, unclamped, z));
   const Measured fa = measure(*shape);
   for (int i = 0; i < count; ++i) {
     MeasurementOutcome& o = result.measurements[std::size_t(i)];

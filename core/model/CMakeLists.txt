@@ -1,2 +1,2 @@
-target_sources(mensura_core PRIVATE FeatureAnalysis.cpp MeasurementInference.cpp Roughness.cpp
-  ScaledBasis.cpp ShapeSpace.cpp Training.cpp)
+target_sources(mensura_core PRIVATE FeatureAnalysis.cpp FeatureAnalysisShape.cpp
+  MeasurementInference.cpp Roughness.cpp ScaledBasis.cpp ShapeSpace.cpp Training.cpp)

@@ -23,20 +23,8 @@ Vertices shapeFromNormalised(const ShapeSpace& space, const ScaledBasis& basis,
   const Eigen::Index k = basis.cols();
   Vertices out(space.mean.size() / 3, 3);
   double* x = out.data(); // row-major: coordinate i of the flattened shape
-  for (Eigen::Index i = 0; i < basis.rows(); ++i) {
-    const float* row = basis.data() + i * k;
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0; // four chains, so the loop vectorises
-    Eigen::Index j = 0;
-    for (; j + 4 <= k; j += 4) {
-      s0 += double(row[j]) * z[j];
-      s1 += double(row[j + 1]) * z[j + 1];
-      s2 += double(row[j + 2]) * z[j + 2];
-      s3 += double(row[j + 3]) * z[j + 3];
-    }
-    for (; j < k; ++j)
-      s0 += double(row[j]) * z[j];
-    x[i] = space.mean[i] + ((s0 + s1) + (s2 + s3));
-  }
+  for (Eigen::Index i = 0; i < basis.rows(); ++i)
+    x[i] = space.mean[i] + rowDot(basis.data() + i * k, z.data(), k);
   return out;
 }
 

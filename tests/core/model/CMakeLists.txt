@@ -1,6 +1,7 @@
 mensura_add_test(ShapeSpaceTest SOURCES ShapeSpaceTest.cpp)
 mensura_add_test(ScaledBasisTest SOURCES ScaledBasisTest.cpp ToyPopulation.h)
 mensura_add_test(FeatureAnalysisTest SOURCES FeatureAnalysisTest.cpp)
+mensura_add_test(FeatureAnalysisShapeTest SOURCES FeatureAnalysisShapeTest.cpp ToyPopulation.h)
 mensura_add_test(MeasurementInferenceTest SOURCES MeasurementInferenceTest.cpp)
 mensura_add_test(RoughnessTest SOURCES RoughnessTest.cpp)
 mensura_add_test(TrainingTest SOURCES TrainingTest.cpp ToyPopulation.h)
