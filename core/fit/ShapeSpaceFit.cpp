@@ -1,5 +1,7 @@
 #include "core/fit/ShapeSpaceFit.h"
 
+#include "core/common/MixedPrecision.h"
+
 #include <Eigen/Cholesky>
 
 #include <stdexcept>
@@ -28,7 +30,8 @@ ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const MeasurementEnergy& e
   for (Eigen::Index j = 0; j < k; ++j) // column by column: the basis is column-major
     for (Eigen::Index i = 0; i < t; ++i)
       rows_.col(j).segment<3>(3 * i) =
-          space.basis.col(j).segment<3>(3 * vertices[std::size_t(i)]) * space.sd(j);
+          (space.basis.col(j).segment<3>(3 * vertices[std::size_t(i)]) * space.sd(j))
+              .cast<float>();
 }
 
 ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
@@ -44,14 +47,14 @@ ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
   for (Eigen::Index i = 0; i < t; ++i) {
     const Eigen::Index v = vertices[std::size_t(i)];
     mean_.segment<3>(3 * i) = space.mean.segment<3>(3 * v);
-    rows_.middleRows<3>(3 * i) = scaled.middleRows<3>(3 * v).cast<double>();
+    rows_.middleRows<3>(3 * i) = scaled.middleRows<3>(3 * v);
   }
 }
 
 Vertices ShapeSpaceFit::positions(const Eigen::VectorXd& z) const {
   Vertices p(energy_.vertexCount(), 3);
-  asShapeVector(p).noalias() = mean_;
-  asShapeVector(p).noalias() += rows_ * z;
+  multiplyRows(rows_.data(), rows_.rows(), rows_.cols(), z.data(), p.data());
+  asShapeVector(p) += mean_;
   return p;
 }
 
@@ -62,7 +65,8 @@ double ShapeSpaceFit::energy(const Eigen::VectorXd& z) const {
 double ShapeSpaceFit::energy(const Eigen::VectorXd& z, Eigen::VectorXd& gradient) const {
   Vertices g;
   const double e = energy_.value(positions(z), g);
-  gradient.noalias() = rows_.transpose() * asShapeVector(g);
+  gradient.resize(rows_.cols());
+  multiplyTransposed(rows_.data(), rows_.rows(), rows_.cols(), g.data(), gradient.data());
   return e;
 }
 
@@ -79,7 +83,8 @@ Eigen::MatrixXd ShapeSpaceFit::curvature(const Eigen::VectorXd& z, double relati
       const double w = terms[e].weight[std::size_t(k)];
       if (w == 0.0) continue;
       const Eigen::Index v = terms[e].vertex[std::size_t(k)];
-      row.noalias() += (w * residuals[e].dd.transpose()) * rows_.middleRows<3>(3 * v);
+      row.noalias() +=
+          (w * residuals[e].dd.transpose()) * rows_.middleRows<3>(3 * v).cast<double>();
     }
     j.row(Eigen::Index(e)) = row;
   }
@@ -139,7 +144,8 @@ MinimiserReport ShapeSpaceFit::minimise(Eigen::VectorXd& z, const TerminationCri
           const double e = energy_.value(p, gp);
           if (testLengths) evaluated = energy_.lengths(p);
           evaluatedEnergy = e;
-          const Eigen::VectorXd gz = rows_.transpose() * asShapeVector(gp);
+          Eigen::VectorXd gz(rows_.cols());
+          multiplyTransposed(rows_.data(), rows_.rows(), rows_.cols(), gp.data(), gz.data());
           Eigen::VectorXd gf(n);
           for (Eigen::Index a = 0; a < n; ++a) { // zero along components past their bound
             const Eigen::Index i = free[std::size_t(a)];

@@ -19,8 +19,8 @@ namespace mensura {
 class ShapeSpaceFit {
 public:
   // space, energy: in, must outlive this object. scaled: in, scaledBasis(space), read here
-  // only; the form without it gathers from the column-major basis in double (slower, for
-  // one-off use and tests).
+  // only; the form without it gathers from the column-major basis (slower, for one-off use
+  // and tests). Either way the rows are kept in float.
   ShapeSpaceFit(const ShapeSpace& space, const MeasurementEnergy& energy);
   ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
                 const MeasurementEnergy& energy);
@@ -62,8 +62,9 @@ public:
 
 private:
   const MeasurementEnergy& energy_;
-  // 3T x k: rows of A diag(sd) at the touched vertices, x y z per vertex
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_;
+  // 3T x k: rows of A diag(sd) at the touched vertices, x y z per vertex; float as the
+  // ScaledBasis is (products accumulate in double, core/common/MixedPrecision.h)
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_;
   Eigen::VectorXd mean_; // 3T
 };
 

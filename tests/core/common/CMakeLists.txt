@@ -1,3 +1,4 @@
 mensura_add_test(InputErrorTest SOURCES InputErrorTest.cpp)
 mensura_add_test(CancellationTest SOURCES CancellationTest.cpp)
 mensura_add_test(ParallelForTest SOURCES ParallelForTest.cpp)
+mensura_add_test(MixedPrecisionTest SOURCES MixedPrecisionTest.cpp)

@@ -89,9 +89,11 @@ private slots:
     }
     QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-6,
              qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
-    // positions() are the shape's rows at the touched vertices
+    // positions() are the shape's rows at the touched vertices, to the float rounding of the
+    // rows (1e-7 of the displacement from the mean, here tens of mm)
     const Vertices full = shapeOf(k.space, z);
-    QVERIFY((fit.positions(z) - energy.gather(full)).cwiseAbs().maxCoeff() < 1e-9);
+    const double off = (fit.positions(z) - energy.gather(full)).cwiseAbs().maxCoeff();
+    QVERIFY2(off < 1e-5, qPrintable(QString::number(off)));
   }
 
   void findsTheKnownShapeFromItsMeasurements() {
