@@ -1,5 +1,7 @@
 #include "core/model/FeatureAnalysisShape.h"
 
+#include "core/common/MixedPrecision.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <utility>
@@ -45,17 +47,17 @@ Vertices FeatureAnalysisShape::shape(const ScaledBasis& basis, const Eigen::Vect
   Vertices out(composed_.rows() / 3, 3);
   double* x = out.data(); // row-major: coordinate r of the flattened shape
   if (16 * Eigen::Index(corrections.size()) > k) {
-    for (Eigen::Index r = 0; r < composed_.rows(); ++r)
-      x[r] = mean_[r] + rowDot(basis.data() + r * k, clamped.data(), k);
+    multiplyRows(basis.data(), basis.rows(), k, clamped.data(), x);
+    asShapeVector(out) += mean_;
     return out;
   }
   const Eigen::VectorXd offset = measurements - measurementMean_;
+  multiplyRows(composed_.data(), composed_.rows(), m, offset.data(), x);
   for (Eigen::Index r = 0; r < composed_.rows(); ++r) {
-    double sum = rowDot(composed_.data() + r * m, offset.data(), m);
     const float* row = basis.data() + r * k;
     for (const auto& [j, delta] : corrections)
-      sum += double(row[j]) * delta;
-    x[r] = origin_[r] + sum;
+      x[r] += double(row[j]) * delta;
+    x[r] += origin_[r];
   }
   return out;
 }

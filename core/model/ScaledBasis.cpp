@@ -1,5 +1,7 @@
 #include "core/model/ScaledBasis.h"
 
+#include "core/common/MixedPrecision.h"
+
 #include <stdexcept>
 
 namespace mensura {
@@ -20,11 +22,9 @@ Vertices shapeFromNormalised(const ShapeSpace& space, const ScaledBasis& basis,
   check(space, basis);
   if (z.size() != basis.cols())
     throw std::invalid_argument("shapeFromNormalised: wrong number of weights");
-  const Eigen::Index k = basis.cols();
   Vertices out(space.mean.size() / 3, 3);
-  double* x = out.data(); // row-major: coordinate i of the flattened shape
-  for (Eigen::Index i = 0; i < basis.rows(); ++i)
-    x[i] = space.mean[i] + rowDot(basis.data() + i * k, z.data(), k);
+  multiplyRows(basis.data(), basis.rows(), basis.cols(), z.data(), out.data());
+  asShapeVector(out) += space.mean;
   return out;
 }
 

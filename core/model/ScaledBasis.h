@@ -16,22 +16,6 @@ namespace mensura {
 
 using ScaledBasis = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// The dot product of a float row and double weights, accumulated in double in four chains so
-// that it vectorises. row, weights: in, n values each.
-inline double rowDot(const float* row, const double* weights, Eigen::Index n) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  Eigen::Index j = 0;
-  for (; j + 4 <= n; j += 4) {
-    s0 += double(row[j]) * weights[j];
-    s1 += double(row[j + 1]) * weights[j + 1];
-    s2 += double(row[j + 2]) * weights[j + 2];
-    s3 += double(row[j + 3]) * weights[j + 3];
-  }
-  for (; j < n; ++j)
-    s0 += double(row[j]) * weights[j];
-  return (s0 + s1) + (s2 + s3);
-}
-
 // space: in. Returns A diag(sd), 3m x k.
 ScaledBasis scaledBasis(const ShapeSpace& space);
 
