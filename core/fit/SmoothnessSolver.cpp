@@ -24,7 +24,7 @@ SmoothnessSolver::SmoothnessSolver(const SmoothnessEnergy& smoothness) {
     for (Eigen::SparseMatrix<double>::InnerIterator it(l, j); it; ++it)
       if (it.row() > j) {
         rowIndex_.push_back(static_cast<int>(it.row()));
-        value_.push_back(it.value());
+        value_.push_back(float(it.value()));
       }
   }
   columnStart_[std::size_t(n)] = static_cast<int>(rowIndex_.size());
@@ -40,7 +40,7 @@ void SmoothnessSolver::solve(const Vertices& b, Vertices& x) const {
   double* y = permuted.data(); // row-major: vertex j is y[3j .. 3j + 2]
   const int* start = columnStart_.data();
   const int* row = rowIndex_.data();
-  const double* l = value_.data();
+  const float* l = value_.data();
   for (int j = 0; j < n; ++j) { // L y = P b
     const double y0 = y[3 * j], y1 = y[3 * j + 1], y2 = y[3 * j + 2];
     for (int p = start[j]; p < start[j + 1]; ++p) {

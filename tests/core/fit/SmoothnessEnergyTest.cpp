@@ -61,7 +61,7 @@ private slots:
     QCOMPARE(es.value(translation), 0.0); // moving everything alike costs nothing
   }
 
-  void solverInvertsTheShiftedSystem() {
+  void solverPreconditionsTheShiftedSystem() {
     const TriangleMesh mesh = bodySizedTestMesh(1500);
     const SmoothnessEnergy es{MeshTopology(mesh.faces)};
     const SmoothnessSolver solver(es);
@@ -72,7 +72,15 @@ private slots:
     for (int i = 0; i < f.rows(); ++i)
       f.coeffRef(i, i) += SmoothnessSolver::shift;
     const Eigen::MatrixXd residual = f * Eigen::MatrixXd(x) - Eigen::MatrixXd(b);
-    QVERIFY(residual.cwiseAbs().maxCoeff() < 1e-8 * Eigen::MatrixXd(b).cwiseAbs().maxCoeff());
+    // The factor is kept in float: a preconditioner, not an exact solve (measured: 0.7 %).
+    QVERIFY(residual.cwiseAbs().maxCoeff() < 2e-2 * Eigen::MatrixXd(b).cwiseAbs().maxCoeff());
+    // What conjugate gradients need of it: symmetric and positive definite.
+    const Vertices c = randomDisplacement(mesh.vertexCount(), 5);
+    Vertices y;
+    solver.solve(c, y);
+    const double bSc = (b.array() * y.array()).sum(), cSb = (c.array() * x.array()).sum();
+    QVERIFY2(std::abs(bSc - cSb) <= 1e-9 * std::abs(bSc), qPrintable(QString::number(bSc - cSb)));
+    QVERIFY((b.array() * x.array()).sum() > 0.0 && (c.array() * y.array()).sum() > 0.0);
     Vertices again = b; // b and x may be the same matrix
     solver.solve(again, again);
     QVERIFY(again == x);
