@@ -31,6 +31,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 const char* methodName(Method m) {
   return m == Method::FeatureAnalysis ? "fa" : m == Method::Pca ? "pca" : "full";
 }
@@ -54,7 +60,21 @@ PredictionParameters parameters(const CommandLine& cl) {
   if (p.s < 1) throw UsageError("--s must be at least 1");
   p.maxIterations = cl.integer("iterations");
   if (p.maxIterations < 0) throw UsageError("--iterations must not be negative");
-  if (cl.given("paper-stop")) p.lengthTolerance = p.misfitShare = 0.0;
+  // Only when given, so that the defaults stay PredictionParameters' own (1e8 eps exactly).
+  const auto tolerance = [&](const char* name, double& out) {
+    if (!cl.given(name)) return;
+    out = cl.number(name);
+    if (!(out >= 0.0)) throw UsageError(std::string("--") + name + " must not be negative");
+  };
+  tolerance("gradient-tolerance", p.gradientTolerance);
+  tolerance("energy-tolerance", p.relativeEnergyTolerance);
+  tolerance("length-tolerance", p.lengthTolerance);
+  tolerance("misfit-share", p.misfitShare);
+  if (cl.given("paper-stop")) {
+    if (cl.given("length-tolerance") || cl.given("misfit-share"))
+      throw UsageError("--paper-stop turns the length test off; give it or the tolerances");
+    p.lengthTolerance = p.misfitShare = 0.0;
+  }
   return p;
 }
 
@@ -69,6 +89,8 @@ JsonValue reportOf(const Model& model, const PredictionParameters& p, const Pred
   par.set("lambda", p.lambda);
   par.set("s", p.s);
   par.set("maxIterations", p.maxIterations);
+  par.set("gradientTolerance", p.gradientTolerance);
+  par.set("relativeEnergyTolerance", p.relativeEnergyTolerance);
   par.set("lengthTolerance", p.lengthTolerance);
   par.set("misfitShare", p.misfitShare);
   par.set("stage2Solver", p.stage2Solver == Stage2Solver::GaussNewton ? "gauss-newton" : "lbfgs");
@@ -187,6 +209,7 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
 } // namespace
 
 int runPredict(int argc, char** argv) {
+  const PredictionParameters defaults;
   CommandLine cl("mensura-cli predict",
                  "predict a body with the given measurements (feature analysis, then the two\n"
                  "refinement stages of Wuhrer & Shu); unset measurements are inferred");
@@ -204,8 +227,19 @@ int runPredict(int argc, char** argv) {
       .option("s", "S", "relinearisations (paths, hulls) per stage", "3")
       .option("iterations", "N", "iteration limit per optimisation", "100")
       .option("solver", "gn|lbfgs", "stage 2: Gauss-Newton or the paper's L-BFGS", "gn")
-      .flag("paper-stop", "stop by the paper's criteria (4.3) alone, without the test that ends "
-                          "a stage once its lengths no longer move")
+      .option("gradient-tolerance", "G",
+              "stop an optimisation once |gradient| / E(start) < G (default " +
+                  shortNumber(defaults.gradientTolerance) + ", the paper's)")
+      .option("energy-tolerance", "R",
+              "stop once the energy's relative change < R (default 1e8 machine epsilon, " +
+                  shortNumber(defaults.relativeEnergyTolerance) + ", the paper's)")
+      .option("length-tolerance", "MM",
+              "also stop once an iteration moves no given length by more than MM + "
+              "misfit-share x the largest misfit; not in the paper (default " +
+                  shortNumber(defaults.lengthTolerance) + ")")
+      .option("misfit-share", "X",
+              "see --length-tolerance (default " + shortNumber(defaults.misfitShare) + ")")
+      .flag("paper-stop", "the paper's criteria (4.3) alone: --length-tolerance 0 --misfit-share 0")
       .option("report", "R.json", "write the per-measurement and per-stage report")
       .option("threads", "N", "with --all: parallel predictions; 0 = one per core", "0")
       .flag("quiet", "print nothing but errors");

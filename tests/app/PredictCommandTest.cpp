@@ -92,22 +92,51 @@ private slots:
       QVERIFY(root.get("stages").get(stage).get("ms").asNumber() >= 0.0);
   }
 
-  void paperStopLeavesOnlyThePapersCriteria() {
+  // Every termination criterion is settable; the report records the ones used.
+  void terminationCriteriaAreSettable_data() {
+    QTest::addColumn<QStringList>("options");
+    QTest::addColumn<QList<double>>("expected"); // gradient, energy, length, misfit share
+    const double paperEnergy = 1e8 * 2.220446049250313e-16;
+    QTest::newRow("defaults") << QStringList{} << QList<double>{1e-8, paperEnergy, 1e-3, 0.01};
+    QTest::newRow("paper-stop") << QStringList{"--paper-stop"}
+                                << QList<double>{1e-8, paperEnergy, 0.0, 0.0};
+    QTest::newRow("all four")
+        << QStringList{"--gradient-tolerance", "1e-6", "--energy-tolerance", "1e-10",
+                       "--length-tolerance", "0.01", "--misfit-share", "0.05"}
+        << QList<double>{1e-6, 1e-10, 0.01, 0.05};
+  }
+  void terminationCriteriaAreSettable() {
+    QFETCH(QStringList, options);
+    QFETCH(QList<double>, expected);
     writeText(file("c2.json"), R"({"units":"mm","values":{"stature":1200}})");
-    for (const bool paper : {false, true}) {
-      QStringList args{"predict", "--model", model_, "--measurements", file("c2.json"), "--out",
-                       file("c2.ply"), "--report", file("stop.json"), "--quiet"};
-      if (paper) args << "--paper-stop";
-      const Run run = cli(args);
-      QVERIFY2(run.exitCode == 0, qPrintable(run.err));
-      const JsonDocument report = readJsonFile(file("stop.json").toStdString());
-      const JsonNode par = report.root().get("parameters");
-      QCOMPARE(par.get("lengthTolerance").asNumber(), paper ? 0.0 : 1e-3);
-      QCOMPARE(par.get("misfitShare").asNumber(), paper ? 0.0 : 0.01);
-      const JsonNode list = report.root().get("measurements");
-      for (std::size_t i = 0; i < list.size(); ++i)
-        if (list.at(i).get("name").asString() == "stature")
-          QVERIFY(list.at(i).get("absError").asNumber() < 0.05);
+    const Run run = cli(QStringList{"predict", "--model", model_, "--measurements",
+                                    file("c2.json"), "--out", file("c2.ply"), "--report",
+                                    file("stop.json"), "--quiet"} +
+                        options);
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const JsonDocument report = readJsonFile(file("stop.json").toStdString());
+    const JsonNode par = report.root().get("parameters");
+    QCOMPARE(par.get("gradientTolerance").asNumber(), expected[0]);
+    QCOMPARE(par.get("relativeEnergyTolerance").asNumber(), expected[1]);
+    QCOMPARE(par.get("lengthTolerance").asNumber(), expected[2]);
+    QCOMPARE(par.get("misfitShare").asNumber(), expected[3]);
+    const JsonNode list = report.root().get("measurements");
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if (list.at(i).get("name").asString() == "stature")
+        QVERIFY(list.at(i).get("absError").asNumber() < 0.05);
+  }
+
+  void badTolerancesAreUsageErrors() {
+    writeText(file("c3.json"), R"({"units":"mm","values":{"stature":1200}})");
+    const QStringList base{"predict", "--model", model_, "--measurements", file("c3.json"),
+                           "--out", file("c3.ply")};
+    for (const QStringList& bad :
+         {QStringList{"--gradient-tolerance", "-1"}, QStringList{"--energy-tolerance", "x"},
+          QStringList{"--paper-stop", "--misfit-share", "0.1"}}) {
+      const Run run = cli(base + bad);
+      QCOMPARE(run.exitCode, 2);
+      QVERIFY2(run.err.contains("--"), qPrintable(run.err));
+      QCOMPARE(run.err.trimmed().count('\n'), 0);
     }
   }
 
