@@ -8,10 +8,10 @@
 // Gauss-Newton: with residuals r_e of the segments and their Jacobian J, each step solves
 //   H delta = -grad E,   H = 2 (1 - lambda) J^T J + lambda (4 L + shift I)
 // by preconditioned conjugate gradients, then backtracks on E until it decreases. The
-// preconditioner combines two exact solves (a balancing, two-level Schwarz preconditioner,
+// preconditioner combines two solves (a balancing, two-level Schwarz preconditioner,
 // symmetric positive definite by construction):
 //   - global: lambda F with F = 4 L + shift I, the smoothness part, fixed by the topology and
-//     factorised once per model (SmoothnessSolver);
+//     factorised once per model (SmoothnessSolver; its factor in float, F^-1 to ~1 %);
 //   - local: H restricted to the T vertices the segments touch (3T unknowns, all of J^T J
 //     and the smoothness couplings among them), factorised once per Gauss-Newton step.
 //   M^-1 r = B r + (I - B H) lambda^-1 F^-1 (I - H B) r,  B = the local solve padded with 0.
