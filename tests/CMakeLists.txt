@@ -24,6 +24,21 @@ if(MENSURA_SANITIZE)
   endif()
 endif()
 
+# mensura_xvfb_run(<out>): the xvfb-run command line for one window test. Each gets its own
+# first display number (100, 101, ...): the tests take turns (RESOURCE_LOCK xvfb), but a test
+# starting as the last one ends could pick the display its Xvfb is still releasing, and
+# xvfb-run then runs the test without a server ("bad X server connection", seen under ASan).
+function(mensura_xvfb_run out)
+  get_property(display GLOBAL PROPERTY MENSURA_NEXT_TEST_DISPLAY)
+  if(NOT display)
+    set(display 100)
+  endif()
+  math(EXPR next "${display} + 1")
+  set_property(GLOBAL PROPERTY MENSURA_NEXT_TEST_DISPLAY ${next})
+  set(${out} xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" ${MENSURA_GUI_TEST_PRELOAD}
+      PARENT_SCOPE)
+endfunction()
+
 # mensura_add_test(<name> SOURCES <files...> [LIBRARIES <libs...>] [LABELS <labels...>] [GUI])
 function(mensura_add_test name)
   cmake_parse_arguments(ARG "GUI" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
@@ -37,8 +52,8 @@ function(mensura_add_test name)
     MENSURA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MENSURA_CLI="$<TARGET_FILE:mensura-cli>")
   if(ARG_GUI)
-    add_test(NAME ${name}
-      COMMAND xvfb-run -a -s "-screen 0 1280x800x24" ${MENSURA_GUI_TEST_PRELOAD} $<TARGET_FILE:${name}>)
+    mensura_xvfb_run(xvfb)
+    add_test(NAME ${name} COMMAND ${xvfb} $<TARGET_FILE:${name}>)
     # Two `xvfb-run -a` starting together can pick the same free display and one aborts
     # ("bad X server connection"), so the GUI tests take turns.
     set_tests_properties(${name} PROPERTIES RESOURCE_LOCK xvfb)

@@ -96,8 +96,8 @@ if(COMMAND mensura_add_test AND MENSURA_SANITIZE)
   # The same through the window tests' command line (xvfb-run, Mesa preloaded before libasan's
   # scan): their leak checking is on too.
   if(MENSURA_GUI_TEST_PRELOAD)
-    add_test(NAME LeakCheckIsOnInWindowTests
-      COMMAND xvfb-run -a ${MENSURA_GUI_TEST_PRELOAD} $<TARGET_FILE:leak-canary>)
+    mensura_xvfb_run(xvfb)
+    add_test(NAME LeakCheckIsOnInWindowTests COMMAND ${xvfb} $<TARGET_FILE:leak-canary>)
     set_tests_properties(LeakCheckIsOnInWindowTests PROPERTIES
       PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks.*4321 byte"
       RESOURCE_LOCK xvfb
