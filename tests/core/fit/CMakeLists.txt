@@ -1,5 +1,6 @@
 mensura_add_test(MeasurementEnergyTest SOURCES MeasurementEnergyTest.cpp FitTestSupport.h)
 mensura_add_test(SmoothnessEnergyTest SOURCES SmoothnessEnergyTest.cpp)
+mensura_add_test(SmoothnessSolverTest SOURCES SmoothnessSolverTest.cpp)
 mensura_add_test(MinimiserTest SOURCES MinimiserTest.cpp)
 mensura_add_test(ShapeSpaceFitTest SOURCES ShapeSpaceFitTest.cpp)
 mensura_add_test(VertexFitTest SOURCES VertexFitTest.cpp)

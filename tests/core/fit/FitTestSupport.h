@@ -26,6 +26,16 @@ inline MeasuredToy measuredToy(int approxVertices = 1200, unsigned seed = 3) {
   return toy;
 }
 
+// Seeded N(0, 2 mm) displacements of `rows` vertices.
+inline Vertices randomDisplacement(Eigen::Index rows, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal(0.0, 2.0);
+  Vertices d(rows, 3);
+  for (Eigen::Index i = 0; i < d.size(); ++i)
+    d.data()[i] = normal(rng);
+  return d;
+}
+
 // Central difference of f along every coordinate of x (rows x 3), step h.
 inline Vertices numericGradient(const std::function<double(const Vertices&)>& f, Vertices x,
                                 double h) {

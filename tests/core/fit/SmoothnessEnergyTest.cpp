@@ -1,22 +1,11 @@
 #include "core/fit/SmoothnessEnergy.h"
 
 #include "FitTestSupport.h"
-#include "core/fit/SmoothnessSolver.h"
 
 #include <QtTest>
 
 using namespace mensura;
-
-namespace {
-Vertices randomDisplacement(Eigen::Index rows, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal(0.0, 2.0);
-  Vertices d(rows, 3);
-  for (Eigen::Index i = 0; i < d.size(); ++i)
-    d.data()[i] = normal(rng);
-  return d;
-}
-} // namespace
+using test::randomDisplacement;
 
 class SmoothnessEnergyTest : public QObject {
   Q_OBJECT
@@ -59,32 +48,6 @@ private slots:
     Vertices translation = Vertices::Zero(mesh.vertexCount(), 3);
     translation.col(1).setConstant(7.0);
     QCOMPARE(es.value(translation), 0.0); // moving everything alike costs nothing
-  }
-
-  void solverPreconditionsTheShiftedSystem() {
-    const TriangleMesh mesh = bodySizedTestMesh(1500);
-    const SmoothnessEnergy es{MeshTopology(mesh.faces)};
-    const SmoothnessSolver solver(es);
-    const Vertices b = randomDisplacement(mesh.vertexCount(), 4);
-    Vertices x;
-    solver.solve(b, x);
-    Eigen::SparseMatrix<double> f = 4.0 * es.laplacian();
-    for (int i = 0; i < f.rows(); ++i)
-      f.coeffRef(i, i) += SmoothnessSolver::shift;
-    const Eigen::MatrixXd residual = f * Eigen::MatrixXd(x) - Eigen::MatrixXd(b);
-    // The factor is kept in float: a preconditioner, not an exact solve (measured: 0.7 %).
-    QVERIFY(residual.cwiseAbs().maxCoeff() < 2e-2 * Eigen::MatrixXd(b).cwiseAbs().maxCoeff());
-    // What conjugate gradients need of it: symmetric and positive definite.
-    const Vertices c = randomDisplacement(mesh.vertexCount(), 5);
-    Vertices y;
-    solver.solve(c, y);
-    const double bSc = (b.array() * y.array()).sum(), cSb = (c.array() * x.array()).sum();
-    QVERIFY2(std::abs(bSc - cSb) <= 1e-9 * std::abs(bSc), qPrintable(QString::number(bSc - cSb)));
-    QVERIFY((b.array() * x.array()).sum() > 0.0 && (c.array() * y.array()).sum() > 0.0);
-    Vertices again = b; // b and x may be the same matrix
-    solver.solve(again, again);
-    QVERIFY(again == x);
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, solver.solve(Vertices(3, 3), x));
   }
 };
 
