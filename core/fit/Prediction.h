@@ -47,7 +47,7 @@ struct PredictionParameters {
   // fit worse than feature analysis (kept as the reference).
   bool stage1WithinBounds = true;
   // Stage-1 progress reports carry a freshly reconstructed mesh every this many iterations
-  // (each costs one product with the 3m x k basis, ~10 ms at 60k triangles); the reports in
+  // (each costs one product with the 3m x k basis, ~6 ms at 60k triangles); the reports in
   // between repeat the last mesh, and 0 sends only the start and end shapes. Results do not
   // depend on it. A GUI at 60k triangles might choose 5.
   int stage1MeshInterval = 1;

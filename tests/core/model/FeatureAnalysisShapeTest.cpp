@@ -39,6 +39,15 @@ Eigen::VectorXd measurementsAt(const Model& model, double spread) {
   return p;
 }
 
+// The toy model with its basis and the composition under test.
+struct Composed {
+  const Model& model = toyModel();
+  const ScaledBasis basis = scaledBasis(model.shapeSpace);
+  const FeatureAnalysisShape map{model, basis};
+  const Eigen::VectorXd meanMeasurements = model.measurementStatistics.mean;
+  const Eigen::VectorXd meanWeights = normalisedWeights(model.featureAnalysis, meanMeasurements);
+};
+
 double largestDifference(const Vertices& a, const Vertices& b) {
   return (a - b).cwiseAbs().maxCoeff();
 }
@@ -65,54 +74,45 @@ private slots:
     QFETCH(double, lShare);
     QFETCH(int, minClamped);
     QFETCH(int, maxClamped);
-    const Model& model = toyModel();
-    const ScaledBasis basis = scaledBasis(model.shapeSpace);
-    const FeatureAnalysisShape composed(model, basis);
-    const Eigen::VectorXd p = measurementsAt(model, 2.0);
-    const Eigen::VectorXd unclamped = normalisedWeights(model.featureAnalysis, p);
+    const Composed c;
+    const Eigen::VectorXd p = measurementsAt(c.model, 2.0);
+    const Eigen::VectorXd unclamped = normalisedWeights(c.model.featureAnalysis, p);
     Eigen::VectorXd sorted = unclamped.cwiseAbs();
     std::sort(sorted.begin(), sorted.end(), std::greater<>());
     const double l = std::max(1e-12, sorted(1) + lShare * (sorted(0) - sorted(1)));
     const Eigen::VectorXd z = clampWeights(unclamped, l);
     const int clamped = int((z.array() != unclamped.array()).count());
     QVERIFY2(clamped >= minClamped && clamped <= maxClamped, qPrintable(QString::number(clamped)));
-    const Vertices expected = shapeFromNormalised(model.shapeSpace, basis, z);
-    const double difference = largestDifference(composed.shape(basis, p, unclamped, z), expected);
+    const Vertices expected = shapeFromNormalised(c.model.shapeSpace, c.basis, z);
+    const double difference = largestDifference(c.map.shape(c.basis, p, unclamped, z), expected);
     QVERIFY2(difference < 1e-4, qPrintable(QString::number(difference)));
   }
 
   // The PCA weights are centred and the fit has an intercept, so the training mean's
   // measurements give the mean shape: the intercept cancels C_P Pbar in the composition.
   void theMeanMeasurementsGiveTheMeanShape() {
-    const Model& model = toyModel();
-    const ScaledBasis basis = scaledBasis(model.shapeSpace);
-    const FeatureAnalysisShape composed(model, basis);
-    const Eigen::VectorXd p = model.measurementStatistics.mean;
-    const Eigen::VectorXd z = normalisedWeights(model.featureAnalysis, p);
+    const Composed c;
+    const Eigen::VectorXd &p = c.meanMeasurements, &z = c.meanWeights;
     QVERIFY2(z.cwiseAbs().maxCoeff() < 1e-9, qPrintable(QString::number(z.cwiseAbs().maxCoeff())));
-    QVERIFY((model.featureAnalysis.coefficients.leftCols(p.size()) * p).norm() > 1.0);
-    Vertices mean(model.vertexCount(), 3);
-    asShapeVector(mean) = model.shapeSpace.mean;
-    const double difference = largestDifference(composed.shape(basis, p, z, z), mean);
+    QVERIFY((c.model.featureAnalysis.coefficients.leftCols(p.size()) * p).norm() > 1.0);
+    Vertices mean(c.model.vertexCount(), 3);
+    asShapeVector(mean) = c.model.shapeSpace.mean;
+    const double difference = largestDifference(c.map.shape(c.basis, p, z, z), mean);
     QVERIFY2(difference < 1e-6, qPrintable(QString::number(difference)));
   }
 
   void rejectsWhatDoesNotFit() {
-    const Model& model = toyModel();
-    const ScaledBasis basis = scaledBasis(model.shapeSpace);
-    const FeatureAnalysisShape composed(model, basis);
-    const Eigen::VectorXd p = model.measurementStatistics.mean;
-    const Eigen::VectorXd z = normalisedWeights(model.featureAnalysis, p);
+    const Composed c;
+    const Eigen::VectorXd &p = c.meanMeasurements, &z = c.meanWeights;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             composed.shape(basis, p.head(p.size() - 1), z, z));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, composed.shape(basis, p, z.head(1), z));
+                             c.map.shape(c.basis, p.head(p.size() - 1), z, z));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, c.map.shape(c.basis, p, z.head(1), z));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, c.map.shape(c.basis.topRows(3), p, z, z));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             composed.shape(basis.topRows(3), p, z, z));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             FeatureAnalysisShape(model, basis.leftCols(1)));
-    Model other = model;
+                             FeatureAnalysisShape(c.model, c.basis.leftCols(1)));
+    Model other = c.model;
     other.measurementStatistics.mean.conservativeResize(1);
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, FeatureAnalysisShape(other, basis));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, FeatureAnalysisShape(other, c.basis));
   }
 };
 
