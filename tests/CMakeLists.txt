@@ -24,10 +24,12 @@ if(MENSURA_SANITIZE)
   endif()
 endif()
 
-# mensura_xvfb_run(<out>): the xvfb-run command line for one window test. Each gets its own
-# first display number (100, 101, ...): the tests take turns (RESOURCE_LOCK xvfb), but a test
-# starting as the last one ends could pick the display its Xvfb is still releasing, and
-# xvfb-run then runs the test without a server ("bad X server connection", seen under ASan).
+# mensura_xvfb_run(<out>): the xvfb-run command line for one window test. The tests take
+# turns (RESOURCE_LOCK xvfb), and each gets its own first display number (100, 101, ...), so
+# none takes a display whose Xvfb is still shutting down. Xvfb's own messages go to
+# Testing/Temporary/xvfb-N.log: under ASan BodySceneTest lost its X connection in the middle of
+# a full run in 2 of 3 runs on 2026-12-17 ("bad X server connection", with and without the
+# numbers), never when run alone or under load; the log is there to find out why.
 function(mensura_xvfb_run out)
   get_property(display GLOBAL PROPERTY MENSURA_NEXT_TEST_DISPLAY)
   if(NOT display)
@@ -35,8 +37,9 @@ function(mensura_xvfb_run out)
   endif()
   math(EXPR next "${display} + 1")
   set_property(GLOBAL PROPERTY MENSURA_NEXT_TEST_DISPLAY ${next})
-  set(${out} xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" ${MENSURA_GUI_TEST_PRELOAD}
-      PARENT_SCOPE)
+  set(log "${PROJECT_BINARY_DIR}/Testing/Temporary/xvfb-${display}.log")
+  set(${out} xvfb-run -a -n ${display} -e ${log} -s "-screen 0 1280x800x24"
+      ${MENSURA_GUI_TEST_PRELOAD} PARENT_SCOPE)
 endfunction()
 
 # mensura_add_test(<name> SOURCES <files...> [LIBRARIES <libs...>] [LABELS <labels...>] [GUI])
