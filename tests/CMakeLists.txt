@@ -24,12 +24,9 @@ if(MENSURA_SANITIZE)
   endif()
 endif()
 
-# mensura_xvfb_run(<out>): the xvfb-run command line for one window test. The tests take
-# turns (RESOURCE_LOCK xvfb), and each gets its own first display number (100, 101, ...), so
-# none takes a display whose Xvfb is still shutting down. Xvfb's own messages go to
-# Testing/Temporary/xvfb-N.log: under ASan BodySceneTest lost its X connection in the middle of
-# a full run in 2 of 3 runs on 2026-12-17 ("bad X server connection", with and without the
-# numbers), never when run alone or under load; the log is there to find out why.
+# mensura_xvfb_run(<out>): the xvfb-run command line for one window test. Each gets its own
+# first display number (100, 101, ...), so none takes a display whose Xvfb is still shutting
+# down, and Xvfb's own messages go to Testing/Temporary/xvfb-N.log.
 function(mensura_xvfb_run out)
   get_property(display GLOBAL PROPERTY MENSURA_NEXT_TEST_DISPLAY)
   if(NOT display)
@@ -58,8 +55,11 @@ function(mensura_add_test name)
     mensura_xvfb_run(xvfb)
     add_test(NAME ${name} COMMAND ${xvfb} $<TARGET_FILE:${name}>)
     # Two `xvfb-run -a` starting together can pick the same free display and one aborts
-    # ("bad X server connection"), so the GUI tests take turns.
-    set_tests_properties(${name} PROPERTIES RESOURCE_LOCK xvfb)
+    # ("bad X server connection"), so the GUI tests take turns. They also run alone: under
+    # ASan BodySceneTest lost its X connection mid-test in 2 of 3 full runs on 2026-12-17,
+    # each time while EvalCommandTest ended beside it, never alone (cause not found; see
+    # the Xvfb logs if it recurs).
+    set_tests_properties(${name} PROPERTIES RESOURCE_LOCK xvfb RUN_SERIAL ON)
     if(MENSURA_SANITIZE AND NOT MENSURA_GUI_TEST_PRELOAD)
       set_tests_properties(${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
     endif()
