@@ -50,11 +50,11 @@ private slots:
     undo.undo();
     QCOMPARE(session_->targets()[std::size_t(waist_)], std::optional<double>(800.0));
     undo.undo();
-    QCOMPARE(session_->targets()[std::size_t(stature_)], std::optional<double>());
+    QVERIFY(!session_->targets()[std::size_t(stature_)].has_value());
     undo.redo();
     QCOMPARE(session_->targets()[std::size_t(stature_)], std::optional<double>(1800.0));
     session_->setTarget(waist_, std::nullopt); // unpin is an edit too
-    QCOMPARE(session_->targets()[std::size_t(waist_)], std::optional<double>());
+    QVERIFY(!session_->targets()[std::size_t(waist_)].has_value());
     undo.undo();
     QCOMPARE(session_->targets()[std::size_t(waist_)], std::optional<double>(800.0));
   }
@@ -69,7 +69,7 @@ private slots:
     undo.undo();
     QCOMPARE(session_->targets()[std::size_t(waist_)], std::optional<double>(799.0));
     undo.undo();
-    QCOMPARE(session_->targets()[std::size_t(waist_)], std::optional<double>());
+    QVERIFY(!session_->targets()[std::size_t(waist_)].has_value());
   }
 
   void resetAllIsUndoable() {
@@ -107,7 +107,7 @@ private slots:
     QCOMPARE(back.targets.size(), std::size_t(1));
     QCOMPARE(back.targets.at("stature"), 1790.0);
     session_->undoStack()->undo(); // the whole design is one step
-    QCOMPARE(session_->targets()[std::size_t(stature_)], std::optional<double>());
+    QVERIFY(!session_->targets()[std::size_t(stature_)].has_value());
     QCOMPARE(session_->parameters().s, PredictionParameters{}.s);
   }
 
