@@ -4,9 +4,16 @@ namespace mensura {
 namespace {
 std::string formatMessage(const std::string& source, const std::string& reason,
                           std::optional<long> line) {
+  // Appended piece by piece: ":" + std::to_string(...) makes GCC 12 warn falsely (-Wrestrict,
+  // bug 105329) in a clean Release build.
   std::string message = source;
-  if (line) message += ":" + std::to_string(*line);
-  return message + ": " + reason;
+  if (line) {
+    message += ':';
+    message += std::to_string(*line);
+  }
+  message += ": ";
+  message += reason;
+  return message;
 }
 } // namespace
 
