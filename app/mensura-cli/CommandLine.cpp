@@ -47,7 +47,7 @@ bool CommandLine::parse(int argc, char** argv) {
     if (!spec) throw UsageError("unknown option --" + name + " (see " + command_ + " --help)");
     if (spec->isFlag) {
       if (inlineValue) throw UsageError("--" + name + " takes no value");
-      values_[name] = "1";
+      values_[name] = std::string("1"); // not = "1": GCC 12 warns falsely (-Wrestrict)
       continue;
     }
     if (inlineValue) {

@@ -38,8 +38,10 @@ public:
 
   // The vertex near height fraction `level` furthest out at `degrees` about the axis.
   int landmark(double level, double degrees) {
-    const std::string name = "l" + std::to_string(int(std::lround(level * 100))) + "_" +
-                             std::to_string(int(std::lround(degrees)));
+    std::string name = "l"; // appended: "l" + std::to_string(...) trips GCC 12's -Wrestrict
+    name += std::to_string(int(std::lround(level * 100)));
+    name += '_';
+    name += std::to_string(int(std::lround(degrees)));
     if (const auto it = set_.landmarks.find(name); it != set_.landmarks.end()) return it->second;
     const double a = degrees * std::numbers::pi / 180;
     const Eigen::Vector3d direction = std::cos(a) * frame_.side + std::sin(a) * frame_.front;
