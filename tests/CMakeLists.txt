@@ -54,12 +54,12 @@ function(mensura_add_test name)
   if(ARG_GUI)
     mensura_xvfb_run(xvfb)
     add_test(NAME ${name} COMMAND ${xvfb} $<TARGET_FILE:${name}>)
-    # Two `xvfb-run -a` starting together can pick the same free display and one aborts
-    # ("bad X server connection"), so the GUI tests take turns. They also run alone: under
-    # ASan BodySceneTest lost its X connection mid-test in 2 of 3 full runs on 2026-12-17,
-    # each time while EvalCommandTest ended beside it, never alone (cause not found; see
-    # the Xvfb logs if it recurs).
-    set_tests_properties(${name} PROPERTIES RESOURCE_LOCK xvfb RUN_SERIAL ON)
+    # Window tests run alone. Two `xvfb-run -a` starting together can pick the same free
+    # display and one aborts ("bad X server connection"); and under ASan BodySceneTest lost
+    # its X connection mid-test in 2 of 3 full runs on 2026-12-17 while taking turns only with
+    # the other window tests, each time as EvalCommandTest ended beside it, never alone (cause
+    # not found; see the Xvfb logs if it recurs).
+    set_tests_properties(${name} PROPERTIES RUN_SERIAL ON)
     if(MENSURA_SANITIZE AND NOT MENSURA_GUI_TEST_PRELOAD)
       set_tests_properties(${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
     endif()

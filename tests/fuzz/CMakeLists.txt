@@ -100,7 +100,7 @@ if(COMMAND mensura_add_test AND MENSURA_SANITIZE)
     add_test(NAME LeakCheckIsOnInWindowTests COMMAND ${xvfb} $<TARGET_FILE:leak-canary>)
     set_tests_properties(LeakCheckIsOnInWindowTests PROPERTIES
       PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks.*4321 byte"
-      RESOURCE_LOCK xvfb RUN_SERIAL ON
+      RUN_SERIAL ON
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
   endif()
 endif()
