@@ -10,3 +10,10 @@ target_sources(mensura_core PRIVATE
   synthetic/BodyTemplate.cpp synthetic/TemplateLandmarks.cpp synthetic/BodyDeformer.cpp
   synthetic/BodyFitter.cpp synthetic/SubjectSampler.cpp synthetic/SyntheticPopulation.cpp
   synthetic/MeshIntersections.cpp)
+
+# GCC 12 at -O1 (the asan preset) warns maybe-uninitialized inside OpenMesh's own header: its
+# PropertyT::push_back copies a default-constructed VectorT, which has no initialiser.
+if(MENSURA_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(synthetic/SurfaceRemesher.cpp TARGET_DIRECTORY mensura_core
+    PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
