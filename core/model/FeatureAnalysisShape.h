@@ -5,7 +5,8 @@
 //   D = B C_P (3m x M, C_P the measurement columns of C), x0 = mean + B (C_P Pbar + c),
 //   X = x0 + D (P - Pbar) + sum over the clamped components j of B_j (clamp(z_j) - z_j).
 // D has M columns (30) where B has k (199 for 200 subjects): at 60k triangles a shape reads
-// 11 MB instead of 72 MB. Pbar (the training mean) keeps the float products small. A clamped
+// 11 MB instead of 72 MB; composing costs 50-90 ms once per model there (the built-in body,
+// k = 114, M = 31). Pbar (the training mean) keeps the float products small. A clamped
 // component adds one float of each row of B, up to a cache line per row; once more than k/16
 // are clamped (two sliders at opposite ends of their ranges clamp 37 of the built-in model's
 // 115), that could read more than the whole of B, and the full product mean + B z is used.
