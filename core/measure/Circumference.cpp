@@ -64,6 +64,9 @@ CircumferenceHull circumferenceHull(const SliceDomain& domain, const Vertices& v
     }
   }
   hull.closedChain = chosen->closed;
+  hull.distanceToNear = best.distance;
+  for (const SliceChain& chain : chains)
+    hull.loopCount += distanceToChain(chain, vertices, near).degenerate ? 0 : 1;
 
   // The hull in a 2D frame of the plane; the chain points lie in it by construction.
   const Eigen::Vector3d n = plane.normal.normalized();
@@ -78,6 +81,17 @@ CircumferenceHull circumferenceHull(const SliceDomain& domain, const Vertices& v
     hull.corners.push_back(chosen->points[static_cast<std::size_t>(i)]);
   hull.perimeter = hullLinearisation(hull, vertices).value;
   return hull;
+}
+
+MeasurementDefect girthDefect(const CircumferenceHull& hull, bool wholeMesh) {
+  // The plane passes through the point's vertex, so a chain through it has distance 0 up to
+  // rounding of the crossings; a micrometre is far above that and far below any mesh edge.
+  constexpr double throughPoint = 1e-3;
+  if (hull.chainCount == 0 || hull.loopCount == 0) return MeasurementDefect::NoSlice;
+  if (hull.distanceToNear > throughPoint) return MeasurementDefect::MissesPoint;
+  if (!hull.closedChain) return MeasurementDefect::OpenChain;
+  if (!wholeMesh && hull.loopCount > 1) return MeasurementDefect::SeveralLoops;
+  return MeasurementDefect::None;
 }
 
 Linearisation hullLinearisation(const CircumferenceHull& hull, const Vertices& vertices) {

@@ -5,6 +5,7 @@
 // vertices, so the value is differentiable for fixed combinatorics (sliced edges, hull corners).
 
 #include "core/measure/Linearisation.h"
+#include "core/measure/MeasurementDefect.h"
 #include "core/measure/PlaneSlice.h"
 #include "core/mesh/TriangleMesh.h"
 
@@ -18,7 +19,9 @@ struct CircumferenceHull {
   std::vector<SurfacePoint> corners; // hull corners, counter-clockwise about the plane normal
   double perimeter = 0.0;            // sum of |corners[i + 1] - corners[i]|, closed
   int chainCount = 0;                // chains in the slice (the hull is of the chosen one)
+  int loopCount = 0;                 // chains of real length (not a touching point)
   bool closedChain = false;          // the chosen chain is a closed loop
+  double distanceToNear = 0.0;       // from `near` to the chosen chain
 };
 
 // The hull of the chain of slicePlane(domain, vertices, plane) nearest `near` (distance 0 when
@@ -27,6 +30,11 @@ struct CircumferenceHull {
 // perimeter 0. Thread-safe.
 CircumferenceHull circumferenceHull(const SliceDomain& domain, const Vertices& vertices,
                                     const Plane& plane, const Eigen::Vector3d& near);
+
+// Whether the hull measures a girth of the part: the slice must be one closed loop through the
+// measurement's point (`near`, a vertex the plane passes through). wholeMesh: the domain is the
+// whole mesh rather than one part, where other loops (other limbs) are expected and allowed.
+MeasurementDefect girthDefect(const CircumferenceHull& hull, bool wholeMesh);
 
 // The hull's corners as the segments of paper §4: corner i to corner i + 1, closed.
 Linearisation hullLinearisation(const CircumferenceHull& hull, const Vertices& vertices);

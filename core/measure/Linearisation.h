@@ -3,6 +3,7 @@
 // from. Every endpoint is a convex combination of at most two mesh vertices, so the optimiser
 // can differentiate through it with the combinatorics (paths, hulls) held fixed.
 
+#include "core/measure/MeasurementDefect.h"
 #include "core/mesh/TriangleMesh.h"
 
 #include <optional>
@@ -41,6 +42,9 @@ struct Linearisation {
   // change the height. These are the other vertices near the floor (kFloorBand), which the
   // energies keep from passing below the bottom vertex; empty otherwise. Not part of value.
   std::vector<int> floorGuard;
+  // Set when the value is not the quantity the measurement names (a girth whose slice is not
+  // one closed loop through its point); the segments are still those of the value.
+  MeasurementDefect defect = MeasurementDefect::None;
 
   double segmentLength(const Segment& s, const Vertices& v) const {
     const Eigen::Vector3d d = s.to.position(v) - s.from.position(v);

@@ -171,9 +171,11 @@ Linearisation Measurer::Impl::linearise(const MeasurementDefinition& m, const Ve
                         },
                         [&](const CircumferenceDefinition& d) {
                           const VertexPlane plane{d.point, d.normal, d.normalAxis};
-                          return hullLinearisation(circumferenceHull(domainOf(d), v, plane.on(v),
-                                                                     v.row(d.point).transpose()),
-                                                   v);
+                          const CircumferenceHull hull = circumferenceHull(
+                              domainOf(d), v, plane.on(v), v.row(d.point).transpose());
+                          Linearisation lin = hullLinearisation(hull, v);
+                          lin.defect = girthDefect(hull, d.part < 0);
+                          return lin;
                         },
                     },
                     m.shape);

@@ -8,6 +8,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <numeric>
 
@@ -202,6 +203,59 @@ private slots:
                                                                          Eigen::Vector3d::UnitY()));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              measureCircumference(c, {0, 500, 0}, Eigen::Vector3d::UnitY()));
+  }
+
+  // A girth is trusted only when its part's slice is one closed loop through its point.
+  void girthDefectNamesWhatWentWrong() {
+    const int n = 16;
+    const TriangleMesh tube = cappedCylinder(80, 400, n, 5); // rings at y = 0, 100, ..., 400
+    const MeshTopology topology(tube.faces);
+    const auto facesWhere = [&](const std::function<bool(const Eigen::Vector3d&)>& keep) {
+      std::vector<int> faces;
+      for (int f = 0; f < tube.faceCount(); ++f) {
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (int k = 0; k < 3; ++k) c += tube.vertices.row(tube.faces(f, k)).transpose() / 3.0;
+        if (keep(c)) faces.push_back(f);
+      }
+      return faces;
+    };
+    const auto defectOf = [&](const std::vector<int>& faces, int point, const Eigen::Vector3d& normal,
+                              bool wholeMesh = false) {
+      const SliceDomain domain(topology, faces);
+      const VertexPlane plane{point, normal, {}};
+      return girthDefect(circumferenceHull(domain, tube.vertices, plane.on(tube.vertices),
+                                           tube.vertices.row(point).transpose()),
+                         wholeMesh);
+    };
+    const int onRing2 = 2 * n + 3, onRing1 = 1 * n + 3;
+    const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+    const auto all = facesWhere([](const Eigen::Vector3d&) { return true; });
+    QCOMPARE(defectOf(all, onRing2, up), MeasurementDefect::None);
+    // The part ends above the point: its landmark left the part, and the slice misses it.
+    const auto upper = facesWhere([](const Eigen::Vector3d& c) { return c.y() > 150; });
+    QCOMPARE(defectOf(upper, onRing1, up), MeasurementDefect::NoSlice);
+    // Tilted, the plane still cuts the upper part, in a loop that does not pass the point.
+    QCOMPARE(defectOf(upper, onRing1, Eigen::Vector3d(0.8, 1, 0)), MeasurementDefect::MissesPoint);
+    // Half the tube: the slice ends on the part's boundary.
+    const auto half = facesWhere([](const Eigen::Vector3d& c) { return c.x() > 0; });
+    const int front = 2 * n + 1; // on the x > 0 side
+    QVERIFY(tube.vertices(front, 0) > 0);
+    QCOMPARE(defectOf(half, front, up), MeasurementDefect::OpenChain);
+
+    // Two legs in one part: which one is the girth is not defined. As the whole mesh (the set
+    // chose no part) the other leg is expected, and the chain through the point is the girth.
+    const TriangleMesh legs = merged(tube, translated(tube, {300, 0, 0}));
+    const MeshTopology legsTopology(legs.faces);
+    std::vector<int> both(std::size_t(legs.faceCount()));
+    std::iota(both.begin(), both.end(), 0);
+    const SliceDomain twoLegs(legsTopology, both);
+    const VertexPlane plane{onRing2, up, {}};
+    const CircumferenceHull h = circumferenceHull(twoLegs, legs.vertices, plane.on(legs.vertices),
+                                                  legs.vertices.row(onRing2).transpose());
+    QCOMPARE(h.loopCount, 2);
+    QCOMPARE(girthDefect(h, false), MeasurementDefect::SeveralLoops);
+    QCOMPARE(girthDefect(h, true), MeasurementDefect::None);
+    QVERIFY(std::abs(h.perimeter - polygon(n, 80)) < 1e-9);
   }
 };
 
