@@ -10,6 +10,7 @@
 #include "Benchmark.h"
 #include "CommandLine.h"
 
+#include "core/common/ThreadCpuTime.h"
 #include "core/fit/Predictor.h"
 #include "core/io/ModelFile.h"
 #include "core/io/TrainingSetFile.h"
@@ -102,13 +103,6 @@ Case syntheticCase(int triangles, int subjects, int heldOut) {
   return c;
 }
 
-// CPU time of the calling thread: robust when other processes share the cores.
-double threadCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
-}
-
 struct Medians {
   double fa = 0, stage1 = 0, stage2 = 0, total = 0, cpu = 0;
   int it1 = 0, it2 = 0;
@@ -129,9 +123,9 @@ Medians timePredictions(const Predictor& predictor, const Case& c, int given, in
     for (int i = 0; i < std::min<int>(given, int(full.size())); ++i)
       t[std::size_t(i)] = full(i);
     const auto start = std::chrono::steady_clock::now();
-    const double cpuStart = threadCpuMs();
+    const double cpuStart = threadCpuMilliseconds();
     const PredictionResult res = predictor.predict(t, p);
-    const double cpuMs = threadCpuMs() - cpuStart;
+    const double cpuMs = threadCpuMilliseconds() - cpuStart;
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (r < 0) continue;

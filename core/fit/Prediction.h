@@ -3,12 +3,14 @@
 // hears while the predictor works (Progress), and what it gets (PredictionResult). The GUI and
 // the CLI format the same PredictionResult; neither recomputes it.
 
+#include "core/measure/Linearisation.h"
 #include "core/mesh/TriangleMesh.h"
 
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace mensura {
@@ -72,6 +74,9 @@ struct MeasurementOutcome {
   double afterFeatureAnalysis = 0.0;
   double afterStage1 = 0.0; // equals afterFeatureAnalysis for method fa
   double achieved = 0.0;    // at the end
+  // The final shape's value is not this measurement (a girth whose slice is not one closed
+  // loop of its part); its number must not be trusted.
+  MeasurementDefect defect = MeasurementDefect::None;
   double error() const { return achieved - target; }
 };
 
@@ -83,9 +88,12 @@ struct StageReport {
   // Sum over the given targets of (achieved - target)^2 at the stage's result, mm^2: each stage
   // must do at least as well as the one before.
   double misfit = 0.0;
-  // The stage's own result had a higher misfit than its start, which was kept instead: the
-  // pipeline is never worse than feature analysis alone.
+  // The stage's own result was not kept: its shape had a girth that was not one closed loop,
+  // or it fitted the targets worse than its start, which was kept instead (so the pipeline is
+  // never worse than feature analysis alone). For feature analysis: its weights had to be
+  // shrunk towards the mean.
   bool rejected = false;
+  std::string rejectedBecause; // why, for reports; empty when kept
 };
 
 struct PredictionResult {
@@ -96,6 +104,9 @@ struct PredictionResult {
   std::vector<MeasurementOutcome> measurements;
   StageReport featureAnalysis, stage1, stage2;
   double mahalanobis = 0.0; // of the final shape's projection onto the PCA space
+  // Every measurement linearised on the final shape (model order): the segments the overlays
+  // draw and the values reported, so that nobody measures the result again.
+  std::vector<Linearisation> linearisations;
 };
 
 } // namespace mensura

@@ -1,5 +1,6 @@
 #include "core/fit/Predictor.h"
 
+#include "core/common/ThreadCpuTime.h"
 #include "core/fit/MeasurementEnergy.h"
 #include "core/fit/ShapeSpaceFit.h"
 #include "core/fit/SmoothnessEnergy.h"
@@ -14,14 +15,124 @@
 #include "core/model/ShapeSpace.h"
 
 #include <chrono>
-#include <limits>
-#include <ctime>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 
 namespace mensura {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void checkParameters(const PredictionParameters& p) {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (!(p.l > 0.0) || !std::isfinite(p.l)) fail("l must be a positive number");
+  if (!(p.lambda >= 0.0 && p.lambda < 1.0)) fail("lambda must be in [0, 1)");
+  if (p.s < 1) fail("s must be at least 1");
+  if (p.maxIterations < 0) fail("the iteration limit must not be negative");
+  if (!(p.gradientTolerance >= 0.0) || !(p.relativeEnergyTolerance >= 0.0) ||
+      !(p.lengthTolerance >= 0.0) || !(p.misfitShare >= 0.0))
+    fail("the tolerances must not be negative");
+  if (p.stage1MeshInterval < 0) fail("the stage-1 mesh interval must not be negative");
+}
+
+// Every measurement linearised at one shape: the report's values, the next stage's first
+// linearisation and, for the given ones, the misfit that decides whether a stage is kept.
+struct Measured {
+  std::vector<Linearisation> linearisations; // all measurements, model order
+  Eigen::VectorXd values;
+  // Sum over the given targets of (value - target)^2, mm^2: the misfit by which a stage must do
+  // at least as well as the one before. Not E_m, which weighs a measurement by the square of
+  // its segments' lengths, so that a stature 0.1 mm closer outweighed an arm girth (a
+  // composite of short path segments) 200 mm off on the built-in population.
+  double misfit = 0.0;
+  int defects = 0; // measurements whose value is not what they name (MeasurementDefect)
+
+  bool sound() const { return defects == 0; }
+};
+
+// What one predict() call's stages share: the given targets and how to measure against them.
+struct Call {
+  const Model& model;
+  const Measurer& measurer;
+  const PredictionParameters& parameters;
+  const ProgressCallback& progress;
+  const CancellationToken& cancel;
+  std::vector<int> given;
+  std::vector<double> givenValues;
+  TerminationCriteria criteria;
+
+  bool fitting() const { return !given.empty(); }
+
+  void report(Stage stage, int relinearisation, int iteration, double energy,
+              std::shared_ptr<const Vertices> vertices, bool finished) const {
+    if (progress)
+      progress(Progress{stage, relinearisation, iteration, energy, std::move(vertices), finished});
+  }
+
+  Measured measure(const Vertices& at) const {
+    Measured out;
+    out.values.resize(model.measurementCount());
+    for (int i = 0; i < model.measurementCount(); ++i) {
+      out.linearisations.push_back(measurer.linearise(i, at));
+      out.values(i) = out.linearisations.back().value;
+      if (out.linearisations.back().defect != MeasurementDefect::None) ++out.defects;
+    }
+    for (std::size_t g = 0; g < given.size(); ++g)
+      out.misfit += std::pow(out.values(given[g]) - givenValues[g], 2);
+    return out;
+  }
+
+  // E_m of the given targets from linearisations of (at least) the given measurements.
+  MeasurementEnergy energyOf(const std::vector<Linearisation>& all, const Vertices& at) const {
+    std::vector<Linearisation> lins;
+    lins.reserve(given.size());
+    for (const int i : given)
+      lins.push_back(all[std::size_t(i)]);
+    return MeasurementEnergy(lins, givenValues, at);
+  }
+
+  // Relinearises the given measurements at `at`; nullopt when one of them has a defect there,
+  // so that no stage optimises a value that is not its measurement.
+  std::optional<MeasurementEnergy> relinearise(const Vertices& at) const {
+    std::vector<Linearisation> all(std::size_t(given.back()) + 1);
+    for (const int i : given) {
+      all[std::size_t(i)] = measurer.linearise(i, at);
+      if (all[std::size_t(i)].defect != MeasurementDefect::None) return std::nullopt;
+    }
+    return energyOf(all, at);
+  }
+};
+
+// Keeps a stage's result only if its shape is sound and fits the targets no worse than the
+// stage's start; otherwise says why not, and the caller keeps the start.
+bool keep(const Measured& result, const Measured& start, StageReport& report) {
+  if (!result.sound() && start.sound())
+    report.rejectedBecause = "a girth's slice is not one closed loop of its body part";
+  else if (result.misfit > start.misfit)
+    report.rejectedBecause = "it fits the given targets worse than its start";
+  report.rejected = !report.rejectedBecause.empty();
+  return !report.rejected;
+}
+
+// A stage's clocks, read when it ends.
+struct StageClock {
+  Clock::time_point wall = Clock::now();
+  double cpu = threadCpuMilliseconds();
+  void stop(StageReport& report) const {
+    report.milliseconds = millisecondsSince(wall);
+    report.cpuMilliseconds = threadCpuMilliseconds() - cpu;
+  }
+};
+
+} // namespace
 
 struct Predictor::Impl {
   std::shared_ptr<const Model> model;
@@ -47,51 +158,130 @@ struct Predictor::Impl {
     return *solver;
   }
 
+  // Where the stages pass their work on: the shape, its weights and its measurements.
+  struct State {
+    Eigen::VectorXd z; // normalised PCA weights (of the shape space part)
+    std::shared_ptr<const Vertices> shape;
+    Measured measured;
+  };
+
   PredictionResult predict(const Targets& targets, const PredictionParameters& parameters,
                            const ProgressCallback& progress,
                            const CancellationToken& cancel) const;
+  // Feature analysis (paper §3.3): infer the unset measurements, W = B P, clamp at l.
+  State featureAnalysis(const Call& call, PredictionResult& result) const;
+  // Stage 1 (§4.1): E_m over the normalised weights, relinearised s times, within |z| <= l.
+  State shapeSpaceStage(const Call& call, const State& start, StageReport& report) const;
+  // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
+  State vertexStage(const Call& call, const State& start, StageReport& report) const;
 };
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-// CPU time of the calling thread, in ms.
-double threadCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+Predictor::Impl::State Predictor::Impl::featureAnalysis(const Call& call,
+                                                        PredictionResult& result) const {
+  const Model& m = *model;
+  Targets targets(std::size_t(m.measurementCount()));
+  for (std::size_t g = 0; g < call.given.size(); ++g)
+    targets[std::size_t(call.given[g])] = call.givenValues[g];
+  const InferredMeasurements inferred = inferMeasurements(m.measurementStatistics, targets);
+  const Eigen::VectorXd unclamped = normalisedWeights(m.featureAnalysis, inferred.values);
+  State state;
+  state.z = clampWeights(unclamped, call.parameters.l);
+  state.shape = std::make_shared<const Vertices>(
+      featureAnalysisShape.shape(scaled, inferred.values, unclamped, state.z));
+  state.measured = call.measure(*state.shape);
+  // Far from the population a girth's plane can leave its part; back towards the mean body,
+  // whose girths are sound, until every one is a closed loop again.
+  for (const double towardsMean : {0.75, 0.5, 0.25, 0.0}) {
+    if (state.measured.sound()) break;
+    result.featureAnalysis.rejected = true;
+    result.featureAnalysis.rejectedBecause =
+        "a girth's slice was not one closed loop; the weights were shrunk towards the mean";
+    const Eigen::VectorXd z = towardsMean * state.z;
+    auto shape = std::make_shared<const Vertices>(shapeOf(z));
+    Measured measured = call.measure(*shape);
+    if (measured.sound() || towardsMean == 0.0) {
+      state = State{z, std::move(shape), std::move(measured)};
+      break;
+    }
+  }
+  for (int i = 0; i < m.measurementCount(); ++i) {
+    MeasurementOutcome& o = result.measurements[std::size_t(i)];
+    o.target = inferred.values(i);
+    o.inferred = inferred.inferred[std::size_t(i)];
+  }
+  return state;
 }
 
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const State& start,
+                                                        StageReport& report) const {
+  const PredictionParameters& parameters = call.parameters;
+  const double bound = parameters.stage1WithinBounds ? parameters.l
+                                                     : std::numeric_limits<double>::infinity();
+  Eigen::VectorXd z = start.z;
+  std::shared_ptr<const Vertices> shape = start.shape;
+  std::optional<MeasurementEnergy> energy = call.energyOf(start.measured.linearisations, *shape);
+  for (int r = 0; r < parameters.s && energy; ++r) {
+    call.cancel.throwIfCancelled();
+    const ShapeSpaceFit stage(model->shapeSpace, scaled, *energy);
+    TerminationCriteria stop = call.criteria;
+    stop.negligibleEnergy = energy->negligibleValue(parameters.relativeEnergyTolerance);
+    const Eigen::VectorXd before = z;
+    const MinimiserReport done = stage.minimise(
+        z, stop, bound, [&](int iteration, const Eigen::VectorXd& at, double e) {
+          call.cancel.throwIfCancelled();
+          if (call.progress && parameters.stage1MeshInterval > 0 &&
+              iteration % parameters.stage1MeshInterval == 0)
+            shape = std::make_shared<const Vertices>(shapeOf(at));
+          call.report(Stage::Stage1, r, iteration, e, shape, false);
+        });
+    report.iterations += done.iterations;
+    report.finalEnergy = done.energy;
+    if (r + 1 < parameters.s) {
+      energy = call.relinearise(shapeOf(z));
+      if (!energy) z = before; // a girth left its loop here: keep the last sound weights
+    }
+  }
+  z = clampWeights(z, parameters.l); // the paper's clamp (§4.1); a no-op within the bounds
+  State result{z, std::make_shared<const Vertices>(shapeOf(z)), {}};
+  result.measured = call.measure(*result.shape);
+  return keep(result.measured, start.measured, report) ? result : start;
 }
 
-void checkParameters(const PredictionParameters& p) {
-  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
-  if (!(p.l > 0.0) || !std::isfinite(p.l)) fail("l must be a positive number");
-  if (!(p.lambda >= 0.0 && p.lambda < 1.0)) fail("lambda must be in [0, 1)");
-  if (p.s < 1) fail("s must be at least 1");
-  if (p.maxIterations < 0) fail("the iteration limit must not be negative");
-  if (!(p.gradientTolerance >= 0.0) || !(p.relativeEnergyTolerance >= 0.0) ||
-      !(p.lengthTolerance >= 0.0) || !(p.misfitShare >= 0.0))
-    fail("the tolerances must not be negative");
-  if (p.stage1MeshInterval < 0) fail("the stage-1 mesh interval must not be negative");
+Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const State& start,
+                                                    StageReport& report) const {
+  const PredictionParameters& parameters = call.parameters;
+  const SmoothnessSolver* solver =
+      parameters.stage2Solver == Stage2Solver::GaussNewton ? &smoothnessSolver() : nullptr;
+  const Vertices& reference = *start.shape;
+  Vertices x = reference;
+  std::optional<MeasurementEnergy> energy = call.energyOf(start.measured.linearisations, x);
+  for (int r = 0; r < parameters.s && energy; ++r) {
+    call.cancel.throwIfCancelled();
+    const VertexFit stage(topology, smoothness, solver, *energy, reference, parameters.lambda);
+    const auto observer = [&](int iteration, const Eigen::VectorXd& at, double e) {
+      call.cancel.throwIfCancelled();
+      if (!call.progress) return;
+      auto v = std::make_shared<Vertices>(at.size() / 3, 3);
+      asShapeVector(*v) = at;
+      call.report(Stage::Stage2, r, iteration, e, std::move(v), false);
+    };
+    TerminationCriteria stop = call.criteria;
+    stop.negligibleEnergy =
+        (1.0 - parameters.lambda) * energy->negligibleValue(parameters.relativeEnergyTolerance);
+    const Vertices before = x;
+    const MinimiserReport done = solver ? stage.minimiseGaussNewton(x, stop, observer, call.cancel)
+                                        : stage.minimiseLbfgs(x, stop, observer);
+    report.iterations += done.iterations;
+    report.finalEnergy = done.energy;
+    if (r + 1 < parameters.s) {
+      energy = call.relinearise(x);
+      if (!energy) x = before;
+    }
+  }
+  State result{start.z, std::make_shared<const Vertices>(std::move(x)), {}};
+  result.measured = call.measure(*result.shape);
+  return keep(result.measured, start.measured, report) ? result : start;
 }
-
-// Every measurement linearised at one shape: the report's values, the next stage's first
-// linearisation and, for the given ones, E_m with its targets, which decides whether a stage's
-// result is kept.
-struct Measured {
-  std::vector<Linearisation> linearisations; // all measurements, model order
-  Eigen::VectorXd values;
-  // Sum over the given targets of (value - target)^2, mm^2: the misfit by which a stage must do
-  // at least as well as the one before. Not E_m, which weighs a measurement by the square of
-  // its segments' lengths, so that a stature 0.1 mm closer outweighed an arm girth (a
-  // composite of short path segments) 200 mm off on the built-in population.
-  double misfit = 0.0;
-};
-
-} // namespace
 
 PredictionResult Predictor::Impl::predict(const Targets& targets,
                                           const PredictionParameters& parameters,
@@ -103,191 +293,69 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     throw std::invalid_argument("predict: " + std::to_string(targets.size()) +
                                 " targets given, the model has " + std::to_string(count) +
                                 " measurements");
-  std::vector<int> given;
-  std::vector<double> givenValues;
+  checkParameters(parameters);
+  Call call{m, measurer, parameters, progress, cancel, {}, {}, {}};
   for (int i = 0; i < count; ++i)
     if (const auto& t = targets[std::size_t(i)]) {
       if (!std::isfinite(*t) || *t <= 0.0)
         throw std::invalid_argument("predict: the target of '" +
                                     m.measurementSet.measurements[std::size_t(i)].name +
                                     "' must be a positive number");
-      given.push_back(i);
-      givenValues.push_back(*t);
+      call.given.push_back(i);
+      call.givenValues.push_back(*t);
     }
-  checkParameters(parameters);
-  TerminationCriteria criteria{parameters.maxIterations, parameters.gradientTolerance,
-                               parameters.relativeEnergyTolerance};
-  criteria.lengthTolerance = parameters.lengthTolerance;
-  criteria.misfitShare = parameters.misfitShare;
-  const ShapeSpace& space = m.shapeSpace;
+  call.criteria = {parameters.maxIterations, parameters.gradientTolerance,
+                   parameters.relativeEnergyTolerance};
+  call.criteria.lengthTolerance = parameters.lengthTolerance;
+  call.criteria.misfitShare = parameters.misfitShare;
 
   PredictionResult result;
   result.method = parameters.method;
   result.measurements.resize(std::size_t(count));
-  const auto report = [&](Stage stage, int relinearisation, int iteration, double energy,
-                          std::shared_ptr<const Vertices> vertices, bool finished) {
-    if (!progress) return;
-    progress(Progress{stage, relinearisation, iteration, energy, std::move(vertices), finished});
-  };
-  const auto energyOf = [&](const std::vector<Linearisation>& all, const Vertices& at) {
-    std::vector<Linearisation> lins;
-    lins.reserve(given.size());
-    for (const int i : given)
-      lins.push_back(all[std::size_t(i)]);
-    return MeasurementEnergy(lins, givenValues, at);
-  };
-  const auto linearise = [&](const Vertices& at) {
-    std::vector<Linearisation> all(given.empty() ? 0 : std::size_t(given.back()) + 1);
-    for (const int i : given)
-      all[std::size_t(i)] = measurer.linearise(i, at);
-    return energyOf(all, at);
-  };
-  const auto measure = [&](const Vertices& at) {
-    Measured out;
-    out.values.resize(count);
-    for (int i = 0; i < count; ++i) {
-      out.linearisations.push_back(measurer.linearise(i, at));
-      out.values(i) = out.linearisations.back().value;
-    }
-    for (std::size_t g = 0; g < given.size(); ++g)
-      out.misfit += std::pow(out.values(given[g]) - givenValues[g], 2);
-    return out;
-  };
 
-  // Feature analysis (§3.3): infer the unset measurements, W = B P, clamp at l.
   cancel.throwIfCancelled();
-  auto start = Clock::now();
-  double cpuStart = threadCpuMs();
-  const InferredMeasurements inferred = inferMeasurements(m.measurementStatistics, targets);
-  const Eigen::VectorXd unclamped = normalisedWeights(m.featureAnalysis, inferred.values);
-  Eigen::VectorXd z = clampWeights(unclamped, parameters.l);
-  auto shape = std::make_shared<const Vertices>(
-      featureAnalysisShape.shape(scaled, inferred.values, unclamped, z));
-  const Measured fa = measure(*shape);
-  for (int i = 0; i < count; ++i) {
-    MeasurementOutcome& o = result.measurements[std::size_t(i)];
-    o.target = inferred.values(i);
-    o.inferred = inferred.inferred[std::size_t(i)];
-    o.afterFeatureAnalysis = o.afterStage1 = o.achieved = fa.values(i);
-  }
-  result.featureAnalysisVertices = *shape;
-  result.featureAnalysis.milliseconds = millisecondsSince(start);
-  result.featureAnalysis.cpuMilliseconds = threadCpuMs() - cpuStart;
-  result.featureAnalysis.misfit = fa.misfit;
-  report(Stage::FeatureAnalysis, 0, 0, 0.0, shape, true);
+  StageClock clock;
+  State state = featureAnalysis(call, result);
+  clock.stop(result.featureAnalysis);
+  result.featureAnalysis.misfit = state.measured.misfit;
+  result.featureAnalysisVertices = *state.shape;
+  const auto record = [&](const State& s, double MeasurementOutcome::*stage) {
+    for (int i = 0; i < count; ++i) {
+      MeasurementOutcome& o = result.measurements[std::size_t(i)];
+      o.*stage = o.achieved = s.measured.values(i);
+      o.defect = s.measured.linearisations[std::size_t(i)].defect;
+    }
+  };
+  record(state, &MeasurementOutcome::afterFeatureAnalysis);
+  record(state, &MeasurementOutcome::afterStage1);
+  call.report(Stage::FeatureAnalysis, 0, 0, 0.0, state.shape, true);
 
-  const bool fit = !given.empty();
-  const Measured* previous = &fa;
-  // Stage 1 (§4.1): E_m over the normalised weights, relinearised s times, within |z| <= l.
-  Measured stage1;
-  if (parameters.method != Method::FeatureAnalysis && fit) {
-    start = Clock::now();
-    cpuStart = threadCpuMs();
-    const Eigen::VectorXd zFa = z;
-    Vertices current = *shape;
-    int iterations = 0;
-    double stage1Energy = 0.0;
-    const double bound = parameters.stage1WithinBounds
-                             ? parameters.l
-                             : std::numeric_limits<double>::infinity();
-    for (int r = 0; r < parameters.s; ++r) {
-      cancel.throwIfCancelled();
-      const MeasurementEnergy energy =
-          r == 0 ? energyOf(fa.linearisations, current) : linearise(current);
-      const ShapeSpaceFit stage(space, scaled, energy);
-      TerminationCriteria stop = criteria;
-      stop.negligibleEnergy = energy.negligibleValue(parameters.relativeEnergyTolerance);
-      const MinimiserReport done = stage.minimise(
-          z, stop, bound, [&](int iteration, const Eigen::VectorXd& at, double e) {
-            cancel.throwIfCancelled();
-            if (progress && parameters.stage1MeshInterval > 0 &&
-                iteration % parameters.stage1MeshInterval == 0)
-              shape = std::make_shared<const Vertices>(shapeOf(at));
-            report(Stage::Stage1, r, iteration, e, shape, false);
-          });
-      iterations += done.iterations;
-      stage1Energy = done.energy;
-      if (r + 1 < parameters.s) current = shapeOf(z);
-    }
-    z = clampWeights(z, parameters.l); // the paper's clamp (§4.1); a no-op within the bounds
-    shape = std::make_shared<const Vertices>(shapeOf(z));
-    stage1 = measure(*shape);
-    // Kept only if it fits the targets at least as well as feature analysis did.
-    if (stage1.misfit > fa.misfit) {
-      result.stage1.rejected = true;
-      z = zFa;
-      shape = std::make_shared<const Vertices>(result.featureAnalysisVertices);
-      stage1 = fa;
-    }
-    previous = &stage1;
-    result.stage1.iterations = iterations;
-    result.stage1.finalEnergy = stage1Energy;
-    result.stage1.misfit = stage1.misfit;
-    result.stage1.milliseconds = millisecondsSince(start);
-    result.stage1.cpuMilliseconds = threadCpuMs() - cpuStart;
-    report(Stage::Stage1, parameters.s - 1, iterations, result.stage1.finalEnergy, shape, true);
+  if (parameters.method != Method::FeatureAnalysis && call.fitting()) {
+    const StageClock stage1;
+    state = shapeSpaceStage(call, state, result.stage1);
+    stage1.stop(result.stage1);
+    result.stage1.misfit = state.measured.misfit;
+    record(state, &MeasurementOutcome::afterStage1);
+    call.report(Stage::Stage1, parameters.s - 1, result.stage1.iterations,
+                result.stage1.finalEnergy, state.shape, true);
   }
-  result.stage1Vertices = *shape;
-  if (parameters.method != Method::FeatureAnalysis)
-    for (int i = 0; i < count; ++i)
-      result.measurements[std::size_t(i)].afterStage1 =
-          result.measurements[std::size_t(i)].achieved = previous->values(i);
+  result.stage1Vertices = *state.shape;
 
-  // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
-  if (parameters.method == Method::Full && fit) {
-    start = Clock::now();
-    cpuStart = threadCpuMs();
-    const SmoothnessSolver* solver = parameters.stage2Solver == Stage2Solver::GaussNewton
-                                         ? &smoothnessSolver()
-                                         : nullptr;
-    const Vertices reference = *shape;
-    Vertices x = reference;
-    int iterations = 0;
-    double stage2Energy = 0.0;
-    for (int r = 0; r < parameters.s; ++r) {
-      cancel.throwIfCancelled();
-      const MeasurementEnergy energy =
-          r == 0 ? energyOf(previous->linearisations, x) : linearise(x);
-      const VertexFit stage(topology, smoothness, solver, energy, reference, parameters.lambda);
-      const auto observer = [&](int iteration, const Eigen::VectorXd& at, double e) {
-        cancel.throwIfCancelled();
-        if (!progress) return;
-        auto v = std::make_shared<Vertices>(at.size() / 3, 3);
-        asShapeVector(*v) = at;
-        shape = std::move(v);
-        report(Stage::Stage2, r, iteration, e, shape, false);
-      };
-      TerminationCriteria stop = criteria;
-      stop.negligibleEnergy = (1.0 - parameters.lambda) *
-                              energy.negligibleValue(parameters.relativeEnergyTolerance);
-      const MinimiserReport done =
-          solver ? stage.minimiseGaussNewton(x, stop, observer, cancel)
-                 : stage.minimiseLbfgs(x, stop, observer);
-      iterations += done.iterations;
-      stage2Energy = done.energy;
-    }
-    Measured final = measure(x);
-    // Kept only if it fits the targets at least as well as the stage-1 shape.
-    if (final.misfit > previous->misfit) {
-      result.stage2.rejected = true;
-      x = reference;
-      final = *previous;
-    }
-    shape = std::make_shared<const Vertices>(std::move(x));
-    result.stage2.iterations = iterations;
-    result.stage2.finalEnergy = stage2Energy;
-    result.stage2.misfit = final.misfit;
-    result.stage2.milliseconds = millisecondsSince(start);
-    result.stage2.cpuMilliseconds = threadCpuMs() - cpuStart;
-    for (int i = 0; i < count; ++i)
-      result.measurements[std::size_t(i)].achieved = final.values(i);
-    report(Stage::Stage2, parameters.s - 1, iterations, result.stage2.finalEnergy, shape, true);
+  if (parameters.method == Method::Full && call.fitting()) {
+    const StageClock stage2;
+    state = vertexStage(call, state, result.stage2);
+    stage2.stop(result.stage2);
+    result.stage2.misfit = state.measured.misfit;
+    record(state, &MeasurementOutcome::achieved);
+    call.report(Stage::Stage2, parameters.s - 1, result.stage2.iterations,
+                result.stage2.finalEnergy, state.shape, true);
   }
-  result.vertices = *shape;
+  result.vertices = *state.shape;
+  result.linearisations = std::move(state.measured.linearisations);
   // Shapes of the shape space are their own projection (up to the basis' float rounding).
-  result.mahalanobis = parameters.method == Method::Full && fit
-                           ? normalisedOfShape(space, scaled, result.vertices).norm()
-                           : z.norm();
+  result.mahalanobis = parameters.method == Method::Full && call.fitting()
+                           ? normalisedOfShape(m.shapeSpace, scaled, result.vertices).norm()
+                           : state.z.norm();
   return result;
 }
 
