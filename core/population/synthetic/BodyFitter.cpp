@@ -431,6 +431,13 @@ SubjectPose BodyFitter::pose(const Parameters& p) const {
     {
       SegmentPose* sp = limb(Segment::ThighLeft, hip, rotationBetween(thighAxis0, (knee - hip).normalized()),
                              g.thigh, (knee - hip).norm(), 100);
+      // The thigh's top follows the crotch, not the hip joint: where the trochanter sits high
+      // above the crotch, a thigh moved up with it would carry its inner side over the crotch
+      // (and the thigh girth's plane with it). The part between joint and crotch stretches.
+      const double crotch0 = (k.hip.y() - g.crotch) / std::abs(thighAxis0.y());
+      const double along = std::abs((knee - hip).normalized().y());
+      const double crotch = std::clamp((hip.y() - p.crotch) / along, 0.3 * crotch0, 0.5 * g.thigh);
+      sp->axial = {{-100.0, -100.0}, {0.0, 0.0}, {crotch0, crotch}, {g.thigh, (knee - hip).norm()}};
       const double topK = std::pow(p.thighFurrow, 0.7) * std::pow(mean3(p.torso(0)), 0.3);
       const double midK = std::sqrt(p.thighFurrow * p.thighLower);
       // The inner thigh stays where it is near the crotch: the thigh grows outwards there.

@@ -13,7 +13,10 @@ namespace mensura::synth {
 namespace {
 
 const Vec3 X = Vec3::UnitX(), Y = Vec3::UnitY(), Z = Vec3::UnitZ();
+// Parts after the segments' own (defineParts), for girths whose planes cross segment boundaries.
 const char* const thighGirthPartName = "thigh_girth_right";
+const char* const buttockGirthPartName = "buttock_girth";
+constexpr int thighGirthPart = segmentCount, buttockGirthPart = segmentCount + 1;
 
 Vec3 mirrorX(const Vec3& p) { return {-p.x(), p.y(), p.z()}; }
 
@@ -207,18 +210,30 @@ void defineParts(BodyTemplate& t, const std::vector<int>& dominant) {
   for (int s = 0; s < segmentCount; ++s) parts[std::size_t(s)].name = std::string(nameOf(Segment(s)));
   for (int f = 0; f < m.faceCount(); ++f)
     parts[std::size_t(t.faceSegment[std::size_t(f)])].faces.push_back(f);
-  // The thigh girth's part: the right thigh plus the torso's hip and groin above it, 60 mm up.
-  // Its plane, normal to the thigh at the gluteal furrow, climbs over the greater trochanter (and
-  // on one subject the groin) to 30 mm above the thigh's upper boundary, while the horizontal
-  // buttock girth comes as low at the side on others, so no boundary keeps both in their own
-  // segment; parts may overlap. 40 mm off the midline keeps the crotch and the left side out.
-  BodyPart girth{thighGirthPartName, parts[std::size_t(index(Segment::ThighRight))].faces};
-  for (int f : parts[std::size_t(index(Segment::Torso))].faces) {
-    const Vec3 c = centroid(m, f);
-    if (-c.x() > 40.0 && c.y() < crotchY + 72.0) girth.faces.push_back(f);
-  }
-  std::sort(girth.faces.begin(), girth.faces.end());
-  parts.push_back(girth);
+  // Girths get parts of their own, wide enough that their planes stay inside on every body the
+  // population and the models make, so that each slice is one closed loop around the limb.
+  const auto girthPart = [&](const char* name, const std::function<bool(int segment, const Vec3& centroid)>& keep) {
+    BodyPart part{name, {}};
+    for (int f = 0; f < m.faceCount(); ++f)
+      if (keep(t.faceSegment[std::size_t(f)], centroid(m, f))) part.faces.push_back(f);
+    parts.push_back(std::move(part));
+  };
+  // The thigh girth's plane, normal to the thigh at the gluteal furrow, climbs over the greater
+  // trochanter to well above the thigh's own upper boundary, and at the inner thigh comes close
+  // to the groin: the right thigh plus the torso's right side up to 150 mm above the crotch.
+  girthPart(thighGirthPartName, [&](int segment, const Vec3& c) {
+    return segment == index(Segment::ThighRight) ||
+           (segment == index(Segment::Torso) && c.x() < -5.0 && c.y() < crotchY + 150.0);
+  });
+  // The buttock girth is horizontal at the buttocks' furthest point, on some people only a
+  // centimetre above the crotch, where the thighs have long joined the trunk: the trunk with
+  // the top of both thighs, from 120 mm below the crotch to below the navel (a tape there goes
+  // round buttocks and hips, never an arm).
+  girthPart(buttockGirthPartName, [&](int segment, const Vec3& c) {
+    const bool trunk = segment == index(Segment::Torso) || segment == index(Segment::ThighLeft) ||
+                       segment == index(Segment::ThighRight);
+    return trunk && c.y() > crotchY - 120.0 && c.y() < crotchY + 200.0;
+  });
   t.measurementSet.parts = parts;
   t.fitSet.parts = parts;
 }
@@ -510,10 +525,17 @@ void defineMeasurements(BodyTemplate& t) {
   m.push_back(fromCatalogue("neck_circumference", neck));
   m.push_back(fromCatalogue("chest_circumference", horizontal("chest_point_right", Segment::Torso)));
   m.push_back(fromCatalogue("waist_circumference", horizontal("omphalion", Segment::Torso)));
-  m.push_back(fromCatalogue("buttock_circumference", horizontal("buttock_point_right", Segment::Torso)));
-  CircumferenceDefinition thigh = std::get<CircumferenceDefinition>(
-      alongAxis("gluteal_furrow_right", "thigh_axis_bottom_right", "thigh_axis_top_right", Segment::ThighRight));
-  thigh.part = segmentCount; // thighGirthPartName, after the segments (defineParts)
+  CircumferenceDefinition buttock =
+      std::get<CircumferenceDefinition>(horizontal("buttock_point_right", Segment::Torso));
+  buttock.part = buttockGirthPart;
+  m.push_back(fromCatalogue("buttock_circumference", buttock));
+  // Normal to the template's thigh axis on every body, as the neck's: taken on each body from
+  // two landmarks on the front of the thigh, it tilted with a heavy thigh's front until its
+  // inner side rose over the crotch.
+  CircumferenceDefinition thigh;
+  thigh.point = L("gluteal_furrow_right");
+  thigh.normal = (t.landmarkPosition("thigh_axis_top_right") - t.landmarkPosition("thigh_axis_bottom_right")).normalized();
+  thigh.part = thighGirthPart;
   m.push_back(fromCatalogue("thigh_circumference", thigh));
   m.push_back(fromCatalogue("calf_circumference", horizontal("calf_right", Segment::LowerLegRight)));
   m.push_back(fromCatalogue("biceps_circumference",
