@@ -1,4 +1,4 @@
-target_sources(mensura_core PRIVATE BodyMeasurements.cpp AnsurStatistics.cpp)
+target_sources(mensura_core PRIVATE BodyMeasurements.cpp AnsurStatistics.cpp BuiltInPopulation.cpp)
 target_sources(mensura_core PRIVATE
   makehuman/MorphTarget.cpp makehuman/MacroWeights.cpp makehuman/Random.cpp
   makehuman/BaseMesh.cpp makehuman/MorphModel.cpp makehuman/Hm08Landmarks.cpp
@@ -8,8 +8,7 @@ target_sources(mensura_core PRIVATE
   synthetic/Profile.cpp synthetic/SdfPrimitives.cpp synthetic/BodyShape.cpp
   synthetic/ZeroLevelSetMesher.cpp synthetic/SurfaceRemesher.cpp synthetic/SegmentMap.cpp
   synthetic/BodyTemplate.cpp synthetic/TemplateLandmarks.cpp synthetic/BodyDeformer.cpp
-  synthetic/BodyFitter.cpp synthetic/SubjectSampler.cpp synthetic/SyntheticPopulation.cpp
-  synthetic/MeshIntersections.cpp)
+  synthetic/BodyFitter.cpp synthetic/SubjectSampler.cpp synthetic/SyntheticPopulation.cpp)
 
 # GCC 12 at -O1 (the asan preset) warns maybe-uninitialized inside OpenMesh's own header: its
 # PropertyT::push_back copies a default-constructed VectorT, which has no initialiser.

@@ -1,14 +1,12 @@
 #include "core/population/synthetic/BodyFitter.h"
 
-#include "core/mesh/MeshTopology.h"
-#include "core/population/synthetic/MeshIntersections.h"
+#include "core/mesh/MeshIntersections.h"
 
 #include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <unordered_map>
 
 namespace mensura::synth {
 
@@ -78,10 +76,6 @@ struct BodyFitter::Geometry {
   double chestAspect, waistAspect, buttockAspect;
   Eigen::VectorXd measured; // the template's fit-set values
   std::map<std::string, int> index; // fit-set measurement name -> index
-  // Vertex sets for the clearance checks (template-defined).
-  std::array<std::vector<int>, 2> arm, leg; // [left, right]
-  std::vector<int> trunk;                   // torso and thighs
-  double clearance;                         // vertex distance below which limbs move apart
   Eigen::VectorXd diagonal; // of the Jacobian of the driver measurements, at the template
 };
 
@@ -97,7 +91,7 @@ struct BodyFitter::Parameters {
   double crotch, buttock, waist, chest, acromion, cervicale, stature;
   double hipY, kneeY, ankleY;
   double shoulderDx = 0, upperArm, forearm;
-  double armAbduction = 0, legSpread = 0; // degrees; mm at the knee
+  double armAbduction = kArmAbductionDegrees, legSpread = kLegSpreadMm; // the pose (BodyFitter.h)
   // Torso sections at the buttock, waist and chest: size and breadth / depth, relative to the
   // template.
   std::array<double, 3> torsoSize{1, 1, 1}, torsoAspect{1, 1, 1};
@@ -167,7 +161,8 @@ double coordinate(const Driver& d, double value) { return d.multiplicative ? std
 } // namespace
 
 BodyFitter::BodyFitter(const BodyTemplate& t)
-    : t_(t), deformer_(t), measurer_(t.mesh.faces, t.fitSet) {
+    : t_(t), deformer_(t), measurer_(t.mesh.faces, t.fitSet),
+      topology_(t.mesh.faces, t.mesh.vertexCount()) {
   auto g = std::make_shared<Geometry>();
   const auto y = [&](const char* n) { return t.landmarkPosition(n).y(); };
   g->k = BodyShape::skeleton();
@@ -212,43 +207,6 @@ BodyFitter::BodyFitter(const BodyTemplate& t)
   g->waistAspect = aspect(g->waist);
   g->buttockAspect = aspect(g->buttock);
 
-  // Which vertices belong to which limb (by the parts), for the clearance checks.
-  std::vector<int> segmentOf(std::size_t(t.mesh.vertexCount()), 0);
-  for (int f = 0; f < t.mesh.faceCount(); ++f)
-    for (int c = 0; c < 3; ++c) segmentOf[std::size_t(t.mesh.faces(f, c))] = t.faceSegment[std::size_t(f)];
-  // Below the armpit the arms must stay clear of the trunk: the armpit is the lowest upper-arm
-  // vertex next to a torso vertex.
-  const MeshTopology topology(t.mesh.faces, t.mesh.vertexCount());
-  double armpit = 1e300;
-  for (int v = 0; v < t.mesh.vertexCount(); ++v) {
-    const Segment s = Segment(segmentOf[std::size_t(v)]);
-    if (s != Segment::UpperArmLeft && s != Segment::UpperArmRight) continue;
-    for (int u : topology.neighbours(v))
-      if (segmentOf[std::size_t(u)] == index(Segment::Torso)) armpit = std::min(armpit, t.mesh.vertices(v, 1));
-  }
-  // From 75 mm below it, about the chest girth's level on the template (the armpit is 71 mm
-  // above the chest point): higher up, arm and chest wall are close by design.
-  armpit -= 75.0;
-  double edge = 0;
-  for (int f = 0; f < t.mesh.faceCount(); ++f)
-    edge += (t.mesh.vertices.row(t.mesh.faces(f, 0)) - t.mesh.vertices.row(t.mesh.faces(f, 1))).norm();
-  edge /= t.mesh.faceCount();
-  g->clearance = 6.0 + 0.9 * edge;
-  for (int v = 0; v < t.mesh.vertexCount(); ++v) {
-    const Segment s = Segment(segmentOf[std::size_t(v)]);
-    const Vec3 p = t.mesh.vertices.row(v);
-    const int side = p.x() > 0 ? 0 : 1;
-    if ((s == Segment::UpperArmLeft || s == Segment::UpperArmRight) && p.y() < armpit)
-      g->arm[std::size_t(side)].push_back(v);
-    if (s == Segment::ForearmLeft || s == Segment::ForearmRight || s == Segment::HandLeft ||
-        s == Segment::HandRight)
-      g->arm[std::size_t(side)].push_back(v);
-    if (s == Segment::Torso || s == Segment::ThighLeft || s == Segment::ThighRight) g->trunk.push_back(v);
-    const bool legPart = s == Segment::ThighLeft || s == Segment::ThighRight ||
-                         s == Segment::LowerLegLeft || s == Segment::LowerLegRight ||
-                         s == Segment::FootLeft || s == Segment::FootRight;
-    if (legPart && p.y() < g->crotch - 30) g->leg[std::size_t(side)].push_back(v);
-  }
   g_ = g;
 
   // The Jacobian of the driver measurements in the driver parameters at the template, by
@@ -545,43 +503,8 @@ double BodyFitter::correct(Parameters& p, const BodyTargets& targets, const Vert
   return worst;
 }
 
-bool BodyFitter::separateLimbs(Parameters& p, const Vertices& v) const {
-  const Geometry& g = *g_;
-  const double cell = std::max(20.0, g.clearance);
-  // Nearest distance from `query` vertices to `others`, via a hash grid of the others.
-  const auto nearest = [&](const std::vector<int>& query, const std::vector<int>& others) {
-    std::unordered_map<std::int64_t, std::vector<int>> grid;
-    const auto key = [&](long i, long j, long kk) { return (i * 73856093L) ^ (j * 19349663L) ^ (kk * 83492791L); };
-    const auto cellOf = [&](int u, int axis) { return long(std::floor(v(u, axis) / cell)); };
-    for (int u : others) grid[key(cellOf(u, 0), cellOf(u, 1), cellOf(u, 2))].push_back(u);
-    double best = 1e300;
-    for (int q : query) {
-      const long ci = cellOf(q, 0), cj = cellOf(q, 1), ck = cellOf(q, 2);
-      for (long a = -1; a <= 1; ++a)
-        for (long b = -1; b <= 1; ++b)
-          for (long c = -1; c <= 1; ++c) {
-            const auto it = grid.find(key(ci + a, cj + b, ck + c));
-            if (it == grid.end()) continue;
-            for (int u : it->second) best = std::min(best, (v.row(q) - v.row(u)).norm());
-          }
-    }
-    return best;
-  };
-  bool moved = false;
-  const double arm = std::min(nearest(g.arm[0], g.trunk), nearest(g.arm[1], g.trunk));
-  if (arm < g.clearance) {
-    // About the shoulder, an elbow-height gap grows by length x angle.
-    p.armAbduction += std::clamp((g.clearance - arm) / 250.0 * 180.0 / pi + 0.5, 0.5, 6.0);
-    moved = true;
-  }
-  const double legs = nearest(g.leg[0], g.leg[1]);
-  if (legs < g.clearance) {
-    p.legSpread += 0.5 * (g.clearance - legs) + 2.0;
-    moved = true;
-  }
-  if (moved) return true;
-  // Close vertices miss surfaces that cross at a shallow angle (the armpit fold of a broad
-  // chest): look for triangles of an arm that cut the trunk, or of one leg that cut the other.
+int BodyFitter::limbContacts(const Vertices& v) const {
+  // Triangles of an arm cutting the trunk or a leg, or of one leg cutting the other.
   enum Kind : char { Other, Arm, Trunk, Leg };
   const auto kindOf = [&](int face) {
     const Segment s = Segment(t_.faceSegment[std::size_t(face)]);
@@ -607,16 +530,9 @@ bool BodyFitter::separateLimbs(Parameters& p, const Vertices& v) const {
   const auto legPair = [&](int a, int b) {
     return kindOf(a) == Leg && kindOf(b) == Leg && isLeft(a) != isLeft(b);
   };
-  bool armHit = false, legHit = false;
-  for (const auto& hit : intersectingTriangles(v, t_.mesh.faces, [&](int a, int b) {
-         return armPair(a, b) || legPair(a, b);
-       }, 4)) {
-    armHit = armHit || armPair(hit[0], hit[1]);
-    legHit = legHit || legPair(hit[0], hit[1]);
-  }
-  if (armHit) p.armAbduction += 3.0;
-  if (legHit) p.legSpread += 6.0;
-  return armHit || legHit;
+  return int(intersectingTriangles(v, t_.mesh.faces, [&](int a, int b) {
+           return armPair(a, b) || legPair(a, b);
+         }, 1000).size());
 }
 
 Vertices BodyFitter::fit(const BodyTargets& targets, FitReport* report) const {
@@ -625,26 +541,20 @@ Vertices BodyFitter::fit(const BodyTargets& targets, FitReport* report) const {
   std::string worstName;
   double worst = 1.0;
   int iterations = 0;
-  // Fixed-point steps until the measurements match; then the body is checked for limbs too
-  // close or cutting into the trunk or each other, and if they had to move, the fit continues
-  // from there. The body returned is the one last checked.
-  for (int round = 0; round < 16; ++round) {
-    const int steps = round == 0 ? 40 : 6;
-    for (int step = 0; step < steps; ++step) {
-      v = deformer_.deform(pose(p));
-      ++iterations;
-      worst = correct(p, targets, v, worstName);
-      if (worst < 1e-3) break;
-    }
+  // Fixed-point steps until the measurements match.
+  for (; iterations < 60 && worst >= 1e-3; ++iterations) {
     v = deformer_.deform(pose(p));
-    if (!separateLimbs(p, v)) break;
+    worst = correct(p, targets, v, worstName);
   }
+  v = deformer_.deform(pose(p));
+  // Where surfaces nearly touch (the nape under a big skull on a long neck) the blend of two
+  // segment maps can fold; relaxing the few vertices there opens it without moving landmarks.
+  untangle(v, t_.mesh.faces, topology_);
   if (report) {
     report->iterations = iterations;
     report->worstRelativeError = worst;
     report->worstMeasurement = worstName;
-    report->armAbduction = p.armAbduction;
-    report->legSpread = p.legSpread;
+    report->limbContacts = limbContacts(v);
   }
   return v;
 }

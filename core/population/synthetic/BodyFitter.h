@@ -2,13 +2,13 @@
 // Makes a subject that HAS given measurements: targets (ANSUR II columns: stature, crotch
 // height, chest/waist/buttock/neck/thigh/calf/biceps/... circumferences, segment lengths,
 // station heights) and shape factors (section aspect ratios, morph amounts) go in; the
-// fitter sets the body parameters (skeleton, segment lengths, per-station section scales, limb
-// abduction), builds the subject with BodyDeformer, measures it with the template's fit set
-// and corrects the parameters by fixed-point steps until the measurements match. Limbs are
-// moved apart when they come too close to the torso or to each other. Made once per template;
-// fit() is const and thread-safe.
+// fitter sets the body parameters (skeleton, segment lengths, per-station section scales),
+// builds the subject in the one pose all share (below) with BodyDeformer, measures it with the
+// template's fit set and corrects the parameters by fixed-point steps until the measurements
+// match. Made once per template; fit() is const and thread-safe.
 
 #include "core/measure/Measurer.h"
+#include "core/mesh/MeshTopology.h"
 #include "core/population/synthetic/BodyDeformer.h"
 
 #include <map>
@@ -31,9 +31,17 @@ struct FitReport {
   int iterations = 0;
   double worstRelativeError = 0.0; // over the targets the fit set measures
   std::string worstMeasurement;
-  double armAbduction = 0.0;       // degrees added to the template's
-  double legSpread = 0.0;          // mm the knees and ankles moved apart
+  int limbContacts = 0;            // triangle pairs where an arm cuts the trunk or a leg, or
+                                   // one leg the other (BodyFitter::limbContacts)
 };
+
+// The pose every built-in body stands in, so that the PCA holds shape and not pose: the arms
+// turned out by kArmAbductionDegrees from the template's (upper arms 40 degrees from the
+// vertical, forearms 36), clear of the trunk down to a +3 SD short heavy man's; the knees
+// kLegSpreadMm further apart than the template's and the ankles 1.3 times that, so that a
+// +3 SD thigh clears the other.
+inline constexpr double kArmAbductionDegrees = 25.0;
+inline constexpr double kLegSpreadMm = 30.0;
 
 class BodyFitter {
 public:
@@ -55,12 +63,13 @@ private:
   double correct(Parameters& p, const BodyTargets& targets, const Vertices& v,
                  std::string& worstName) const;
   Eigen::VectorXd driverMeasurements(const Vertices& v) const;
-  // Moves arms out and legs apart where they come too close; returns whether it moved any.
-  bool separateLimbs(Parameters& p, const Vertices& v) const;
+  // Triangle pairs of an arm cutting the trunk or a leg, or of one leg cutting the other.
+  int limbContacts(const Vertices& v) const;
 
   const BodyTemplate& t_;
   BodyDeformer deformer_;
   Measurer measurer_;
+  MeshTopology topology_;
   std::shared_ptr<const Geometry> g_;
 };
 

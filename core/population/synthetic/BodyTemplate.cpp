@@ -2,7 +2,7 @@
 
 #include "core/mesh/MeshTopology.h"
 #include "core/population/BodyMeasurements.h"
-#include "core/population/synthetic/MeshIntersections.h"
+#include "core/mesh/MeshIntersections.h"
 #include "core/population/synthetic/SurfaceRemesher.h"
 #include "core/population/synthetic/TemplateLandmarks.h"
 #include "core/population/synthetic/ZeroLevelSetMesher.h"
@@ -194,36 +194,6 @@ Vertices morphField(const BodyShape& base, const BodyShape& withFeature, const T
   return d;
 }
 
-// The remesher can leave a fold where two surfaces nearly touch (between the fingers at the
-// finer budgets). Relaxes the vertices around intersecting triangles towards the centroid of
-// their neighbours until none intersect. Returns false if some remain.
-bool untangle(TriangleMesh& mesh, const MeshTopology& topology) {
-  for (int round = 0; round < 20; ++round) {
-    const auto hits = intersectingTriangles(mesh.vertices, mesh.faces, {}, 1000);
-    if (hits.empty()) return true;
-    std::vector<char> moving(std::size_t(mesh.vertexCount()), 0);
-    for (const auto& h : hits)
-      for (int f : h)
-        for (int k = 0; k < 3; ++k) {
-          const int v = mesh.faces(f, k);
-          moving[std::size_t(v)] = 1;
-          for (int u : topology.neighbours(v)) moving[std::size_t(u)] = 1;
-        }
-    for (int pass = 0; pass < 3; ++pass) {
-      Vertices next = mesh.vertices;
-      for (int v = 0; v < mesh.vertexCount(); ++v) {
-        if (!moving[std::size_t(v)]) continue;
-        Eigen::RowVector3d c = Eigen::RowVector3d::Zero();
-        const auto nb = topology.neighbours(v);
-        for (int u : nb) c += mesh.vertices.row(u);
-        next.row(v) = 0.5 * mesh.vertices.row(v) + 0.5 * c / double(nb.size());
-      }
-      mesh.vertices.swap(next);
-    }
-  }
-  return intersectingTriangles(mesh.vertices, mesh.faces, {}, 1).empty();
-}
-
 int genusOf(const TriangleMesh& mesh, const MeshTopology& topology) {
   const int chi = mesh.vertexCount() - topology.edgeCount() + mesh.faceCount();
   return (2 - chi) / 2;
@@ -263,7 +233,7 @@ BodyTemplate buildBodyTemplate(int faceBudget, const CancellationToken& cancel) 
     throw std::runtime_error("synthetic template: the body mesh has genus " +
                              std::to_string(genusOf(t.mesh, topology)) + ", not 0");
 
-  if (!untangle(t.mesh, topology))
+  if (!untangle(t.mesh.vertices, t.mesh.faces, topology))
     throw std::runtime_error("synthetic template: the remeshed body intersects itself");
 
   std::vector<int> dominant;

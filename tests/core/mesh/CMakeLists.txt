@@ -1,3 +1,4 @@
 mensura_add_test(MeshTopologyTest SOURCES MeshTopologyTest.cpp)
 mensura_add_test(AnalyticShapesTest SOURCES AnalyticShapesTest.cpp)
 mensura_add_test(MeshValidationTest SOURCES MeshValidationTest.cpp)
+mensura_add_test(MeshIntersectionsTest SOURCES MeshIntersectionsTest.cpp)

@@ -6,7 +6,7 @@
 #include "core/measure/Measurer.h"
 #include "core/mesh/MeshTopology.h"
 #include "core/mesh/MeshValidation.h"
-#include "core/population/synthetic/MeshIntersections.h"
+#include "core/mesh/MeshIntersections.h"
 
 #include "core/io/TrainingSetFile.h"
 #include "tests/core/population/ExtremeScores.h"

@@ -1,15 +1,16 @@
 #pragma once
 // Pairs of triangles of one mesh that intersect: an edge of one crosses the other (Moller-
 // Trumbore, strictly inside both), for triangles that share no vertex, found through a hash
-// grid of their bounding boxes. Used by the fitter to move limbs apart and by the tests.
+// grid of their bounding boxes; and the relaxation that removes small folds.
 
+#include "core/mesh/MeshTopology.h"
 #include "core/mesh/TriangleMesh.h"
 
 #include <array>
 #include <functional>
 #include <vector>
 
-namespace mensura::synth {
+namespace mensura {
 
 // vertices, faces: in
 // consider:        in, optional: only pairs (s, t) for which consider(s, t) holds are tested
@@ -19,4 +20,11 @@ std::vector<std::array<int, 2>> intersectingTriangles(
     const Vertices& vertices, const Faces& faces,
     const std::function<bool(int, int)>& consider = {}, int maxPairs = 10);
 
-} // namespace mensura::synth
+// Relaxes the vertices around intersecting triangles (and their one-ring) towards the centroid
+// of their neighbours, three passes a round, until none intersect: a fold where two surfaces
+// nearly touch opens, and nothing else moves. vertices: in/out; faces, topology: in, of the
+// mesh. Returns false if intersections remain after maxRounds.
+bool untangle(Vertices& vertices, const Faces& faces, const MeshTopology& topology,
+              int maxRounds = 20);
+
+} // namespace mensura

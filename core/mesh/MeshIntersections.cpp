@@ -1,4 +1,4 @@
-#include "core/population/synthetic/MeshIntersections.h"
+#include "core/mesh/MeshIntersections.h"
 
 #include <Eigen/Geometry>
 
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <unordered_map>
 
-namespace mensura::synth {
+namespace mensura {
 
 namespace {
 
@@ -81,4 +81,32 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
   return found;
 }
 
-} // namespace mensura::synth
+bool untangle(Vertices& vertices, const Faces& faces, const MeshTopology& topology,
+              int maxRounds) {
+  for (int round = 0; round < maxRounds; ++round) {
+    const auto hits = intersectingTriangles(vertices, faces, {}, 1000);
+    if (hits.empty()) return true;
+    std::vector<char> moving(std::size_t(vertices.rows()), 0);
+    for (const auto& h : hits)
+      for (int f : h)
+        for (int k = 0; k < 3; ++k) {
+          const int v = faces(f, k);
+          moving[std::size_t(v)] = 1;
+          for (int u : topology.neighbours(v)) moving[std::size_t(u)] = 1;
+        }
+    for (int pass = 0; pass < 3; ++pass) {
+      Vertices next = vertices;
+      for (Eigen::Index v = 0; v < vertices.rows(); ++v) {
+        if (!moving[std::size_t(v)]) continue;
+        Eigen::RowVector3d c = Eigen::RowVector3d::Zero();
+        const auto nb = topology.neighbours(int(v));
+        for (int u : nb) c += vertices.row(u);
+        next.row(v) = 0.5 * vertices.row(v) + 0.5 * c / double(nb.size());
+      }
+      vertices.swap(next);
+    }
+  }
+  return intersectingTriangles(vertices, faces, {}, 1).empty();
+}
+
+} // namespace mensura
