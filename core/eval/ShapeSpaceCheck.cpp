@@ -7,22 +7,9 @@
 
 namespace mensura::eval {
 
-int componentsCarrying(const Eigen::VectorXd& sd, double share) {
-  if (!(share > 0.0 && share <= 1.0))
-    throw std::invalid_argument("componentsCarrying: the variance share must be in (0, 1]");
-  const Eigen::VectorXd variance = sd.array().square();
-  const double total = variance.sum();
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < variance.size(); ++i) {
-    sum += variance(i);
-    if (sum >= share * total * (1.0 - 1e-12)) return int(i + 1);
-  }
-  return int(variance.size());
-}
-
 ShapeSpaceCheck::ShapeSpaceCheck(const Model& model, double roughnessFactor, double varianceShare)
     : model_(model), topology_(model.faces, model.vertexCount()),
-      roughnessLimit_(roughnessFactor * model.maxTrainingRoughness),
+      roughnessLimit_(roughnessFactor * model.maxTrainingRoughness()),
       checked_(componentsCarrying(model.shapeSpace.sd, varianceShare)) {
   if (!(roughnessFactor > 0.0))
     throw std::invalid_argument("ShapeSpaceCheck: the roughness factor must be positive");

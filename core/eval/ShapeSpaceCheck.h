@@ -29,7 +29,7 @@ struct ShapeSpaceVerdict {
 class ShapeSpaceCheck {
 public:
   // model:           in, kept by reference (must outlive the check);
-  // roughnessFactor: in, > 0, the allowed multiple of model.maxTrainingRoughness;
+  // roughnessFactor: in, > 0, the allowed multiple of model.maxTrainingRoughness();
   // varianceShare:   in, (0, 1], the leading components whose weights are checked against l.
   // Throws std::invalid_argument for a factor or share out of range.
   explicit ShapeSpaceCheck(const Model& model, double roughnessFactor = 1.2,
@@ -45,9 +45,5 @@ private:
   double roughnessLimit_;
   int checked_;
 };
-
-// The number of leading components whose variances sd_i^2 sum to at least `share` of the total
-// (at least 1 when sd is not empty). sd: in, standard deviations, descending.
-int componentsCarrying(const Eigen::VectorXd& sd, double share);
 
 } // namespace mensura::eval

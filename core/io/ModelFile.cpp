@@ -82,7 +82,11 @@ void writePayload(Writer& w, const Model& model, const std::string& setJson) {
   w.matrix(model.measurementStatistics.min);
   w.matrix(model.measurementStatistics.max);
   w.matrix(model.trainingMeasurements);
-  w.scalar(model.maxTrainingRoughness);
+  w.text(model.sex);
+  w.matrix(model.plausibility.roughness);
+  w.scalar(std::int32_t(model.plausibility.leadingComponents));
+  w.matrix(model.plausibility.leadingMahalanobis);
+  w.matrix(model.plausibility.vertexBend);
 }
 
 void writeModelTo(std::ostream& out, const Model& model) {
@@ -201,7 +205,11 @@ public:
     model.measurementStatistics.min = matrix<Eigen::VectorXd>();
     model.measurementStatistics.max = matrix<Eigen::VectorXd>();
     model.trainingMeasurements = matrix<Eigen::MatrixXd>();
-    model.maxTrainingRoughness = scalar<double>();
+    model.sex = text();
+    model.plausibility.roughness = matrix<Eigen::VectorXd>();
+    model.plausibility.leadingComponents = scalar<std::int32_t>();
+    model.plausibility.leadingMahalanobis = matrix<Eigen::VectorXd>();
+    model.plausibility.vertexBend = matrix<Eigen::VectorXf>();
     if (at_ != end_) fail("has a payload longer than its sections (" + std::to_string(end_ - at_) +
                           " bytes left over)");
 
@@ -339,8 +347,25 @@ void checkModel(const Model& model) {
          ", expected at least 2 x " + std::to_string(m));
   if (!model.trainingMeasurements.allFinite())
     fail("the training measurements hold non-finite numbers");
-  if (!std::isfinite(model.maxTrainingRoughness) || model.maxTrainingRoughness < 0.0)
-    fail("the training roughness is not a finite, non-negative number");
+  const PlausibilityReference& pr = model.plausibility;
+  const Eigen::Index n = model.trainingMeasurements.rows();
+  if (pr.roughness.size() != n || pr.leadingMahalanobis.size() != n)
+    fail("the plausibility reference does not have one roughness and one distance per training "
+         "subject (" + std::to_string(n) + ")");
+  if (!pr.roughness.allFinite() || (pr.roughness.array() < 0.0).any() ||
+      !std::is_sorted(pr.roughness.begin(), pr.roughness.end()) ||
+      !pr.leadingMahalanobis.allFinite() || (pr.leadingMahalanobis.array() < 0.0).any() ||
+      !std::is_sorted(pr.leadingMahalanobis.begin(), pr.leadingMahalanobis.end()))
+    fail("the plausibility reference's roughness and distances must be finite, non-negative and "
+         "ascending");
+  if (pr.leadingComponents < 1 || pr.leadingComponents > k)
+    fail("the plausibility reference names " + std::to_string(pr.leadingComponents) +
+         " leading components of " + std::to_string(k));
+  if (pr.vertexBend.size() != dims / 3 || !pr.vertexBend.allFinite() ||
+      (pr.vertexBend.array() < 0.0f).any())
+    fail("the plausibility reference needs one finite, non-negative bend per vertex");
+  if (model.sex != "" && model.sex != "female" && model.sex != "male" && model.sex != "mixed")
+    fail("the population's sex must be female, male, mixed or empty, not '" + model.sex + "'");
   if (!model.measurementSet.up.allFinite() || model.measurementSet.up.norm() == 0.0 ||
       !model.measurementSet.front.allFinite())
     fail("the up or front axis is not a finite, non-zero vector");

@@ -25,7 +25,7 @@
 namespace mensura {
 
 inline constexpr char modelFileMagic[8] = {'M', 'E', 'N', 'S', 'M', 'D', 'L', '\x1a'};
-inline constexpr std::uint32_t modelFormatVersion = 2; // 2: per-component ridges
+inline constexpr std::uint32_t modelFormatVersion = 3; // 2: per-component ridges; 3: sex, plausibility reference
 inline constexpr const char* modelFileExtension = ".mensura-model";
 
 // Writes `model` to `path` atomically. Throws InputError naming the path on an OS error and

@@ -36,19 +36,34 @@ struct MeasurementStatistics {
   Eigen::VectorXd max;        // M
 };
 
+// What training keeps of its bodies so that any body can be judged against them
+// (core/model/Plausibility): how rough, how far from the mean and how sharply bent they are.
+struct PlausibilityReference {
+  Eigen::VectorXd roughness;          // each training body's Laplacian energy (mm^2), ascending
+  int leadingComponents = 0;          // the components carrying 99.9% of the shape variance
+  Eigen::VectorXd leadingMahalanobis; // each training body's |z| over those, ascending
+  Eigen::VectorXf vertexBend;         // per vertex: the largest |umbrella Laplacian| (mm) of
+                                      // the training bodies there
+};
+
 struct Model {
   std::string name;              // of the training set
+  std::string sex;               // of its subjects: "female", "male", "mixed" or "" (unknown)
   Faces faces;                   // the template topology
   MeasurementSet measurementSet; // definitions valid for `faces`
   ShapeSpace shapeSpace;
   FeatureAnalysis featureAnalysis;
   MeasurementStatistics measurementStatistics;
   Eigen::MatrixXd trainingMeasurements; // n x M, row i = subject i
-  double maxTrainingRoughness = 0.0;    // largest Laplacian energy of a training mesh
+  PlausibilityReference plausibility;
 
   int measurementCount() const { return static_cast<int>(measurementSet.measurements.size()); }
   int componentCount() const { return static_cast<int>(shapeSpace.sd.size()); }
   int vertexCount() const { return static_cast<int>(shapeSpace.mean.size() / 3); }
+  // The largest Laplacian energy of a training mesh.
+  double maxTrainingRoughness() const {
+    return plausibility.roughness.size() > 0 ? plausibility.roughness.maxCoeff() : 0.0;
+  }
 };
 
 } // namespace mensura

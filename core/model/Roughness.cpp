@@ -4,10 +4,10 @@
 
 namespace mensura {
 
-double laplacianEnergy(const MeshTopology& topology, const Vertices& vertices) {
+Eigen::VectorXd umbrellaMagnitudes(const MeshTopology& topology, const Vertices& vertices) {
   if (vertices.rows() != topology.vertexCount())
-    throw std::invalid_argument("laplacianEnergy: vertex count differs from the topology");
-  double energy = 0.0;
+    throw std::invalid_argument("umbrellaMagnitudes: vertex count differs from the topology");
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(topology.vertexCount());
   for (int v = 0; v < topology.vertexCount(); ++v) {
     const auto ring = topology.neighbours(v);
     if (ring.empty()) continue;
@@ -15,9 +15,15 @@ double laplacianEnergy(const MeshTopology& topology, const Vertices& vertices) {
     for (const int w : ring)
       mean += vertices.row(w);
     mean /= static_cast<double>(ring.size());
-    energy += (vertices.row(v) - mean).squaredNorm();
+    out(v) = (vertices.row(v) - mean).norm();
   }
-  return energy;
+  return out;
+}
+
+double laplacianEnergy(const MeshTopology& topology, const Vertices& vertices) {
+  if (vertices.rows() != topology.vertexCount())
+    throw std::invalid_argument("laplacianEnergy: vertex count differs from the topology");
+  return umbrellaMagnitudes(topology, vertices).squaredNorm();
 }
 
 } // namespace mensura

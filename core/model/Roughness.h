@@ -12,4 +12,8 @@ namespace mensura {
 // Isolated vertices (no neighbours) contribute nothing.
 double laplacianEnergy(const MeshTopology& topology, const Vertices& vertices);
 
+// Per vertex |p_i - mean of p_i's one-ring| (mm): how sharply the surface bends there. A fin or a
+// spike stands out as a vertex bent far more than any training body is at that vertex.
+Eigen::VectorXd umbrellaMagnitudes(const MeshTopology& topology, const Vertices& vertices);
+
 } // namespace mensura

@@ -108,4 +108,17 @@ Eigen::VectorXd weightsOfShape(const ShapeSpace& space, const Vertices& vertices
   return space.basis.transpose() * (asShapeVector(vertices) - space.mean);
 }
 
+int componentsCarrying(const Eigen::VectorXd& sd, double share) {
+  if (!(share > 0.0 && share <= 1.0))
+    throw std::invalid_argument("componentsCarrying: the variance share must be in (0, 1]");
+  const Eigen::VectorXd variance = sd.array().square();
+  const double total = variance.sum();
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < variance.size(); ++i) {
+    sum += variance(i);
+    if (sum >= share * total * (1.0 - 1e-12)) return int(i + 1);
+  }
+  return int(variance.size());
+}
+
 } // namespace mensura

@@ -35,4 +35,9 @@ Vertices shapeFromWeights(const ShapeSpace& space, const Eigen::VectorXd& weight
 // basis^T (vertices - mean): the PCA weights of the shape's projection onto the space.
 Eigen::VectorXd weightsOfShape(const ShapeSpace& space, const Vertices& vertices);
 
+// The number of leading components whose variances sd_i^2 sum to at least `share` of the total
+// (at least 1 when sd is not empty). sd: in, standard deviations, descending; share: in, (0, 1].
+// Throws std::invalid_argument for a share outside (0, 1].
+int componentsCarrying(const Eigen::VectorXd& sd, double share);
+
 } // namespace mensura

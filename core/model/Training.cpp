@@ -34,14 +34,16 @@ void checkSubjects(const TrainingSet& set) {
   }
 }
 
-// Row i: every measurement of subject i, and each subject's Laplacian energy; in parallel.
+// Row i: every measurement of subject i; each subject's Laplacian energy, and per vertex the
+// largest bend of any subject there; in parallel.
 void measureSubjects(const TrainingSet& set, const Measurer& measurer,
                      const MeshTopology& topology, int threads, const TrainingProgress& progress,
                      const CancellationToken& cancel, Eigen::MatrixXd& measurements,
-                     Eigen::VectorXd& roughness) {
+                     Eigen::VectorXd& roughness, Eigen::VectorXf& bend) {
   const int n = static_cast<int>(set.subjects.size());
   measurements.resize(n, measurer.count());
   roughness.resize(n);
+  std::vector<Eigen::VectorXd> bends(static_cast<std::size_t>(n));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
   std::atomic<int> next{0}, done{0};
   const auto work = [&](bool reports) {
@@ -50,7 +52,8 @@ void measureSubjects(const TrainingSet& set, const Measurer& measurer,
         cancel.throwIfCancelled();
         const Vertices& v = set.subjects[static_cast<std::size_t>(i)].vertices;
         measurements.row(i) = measurer.measureAll(v).transpose();
-        roughness(i) = laplacianEnergy(topology, v);
+        bends[std::size_t(i)] = umbrellaMagnitudes(topology, v);
+        roughness(i) = bends[std::size_t(i)].squaredNorm();
       } catch (...) {
         errors[static_cast<std::size_t>(i)] = std::current_exception();
       }
@@ -67,7 +70,23 @@ void measureSubjects(const TrainingSet& set, const Measurer& measurer,
   workers.clear(); // joins
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
+  Eigen::VectorXd largest = Eigen::VectorXd::Zero(topology.vertexCount());
+  for (const Eigen::VectorXd& b : bends) largest = largest.cwiseMax(b);
+  bend = largest.cast<float>();
   if (progress) progress("measuring", n, n);
+}
+
+// "female" or "male" when every subject's metadata says so, "mixed" when both occur, "" when
+// some subject does not say.
+std::string sexOfSubjects(const TrainingSet& set) {
+  std::string sex;
+  for (const TrainingSubject& s : set.subjects) {
+    const auto it = s.metadata.find("sex");
+    if (it == s.metadata.end() || (it->second != "female" && it->second != "male")) return "";
+    if (sex.empty()) sex = it->second;
+    else if (sex != it->second) sex = "mixed";
+  }
+  return sex;
 }
 
 } // namespace
@@ -82,9 +101,10 @@ Model trainModel(const TrainingSet& set, const TrainingOptions& options,
   model.name = set.name;
   model.faces = set.templateMesh.faces;
   model.measurementSet = measurer.set(); // with the up axis normalised
+  model.sex = sexOfSubjects(set);
   Eigen::VectorXd roughness;
   measureSubjects(set, measurer, topology, options.threads, progress, cancel,
-                  model.trainingMeasurements, roughness);
+                  model.trainingMeasurements, roughness, model.plausibility.vertexBend);
   for (Eigen::Index i = 0; i < model.trainingMeasurements.rows(); ++i)
     for (Eigen::Index j = 0; j < model.trainingMeasurements.cols(); ++j) {
       const double value = model.trainingMeasurements(i, j);
@@ -95,7 +115,8 @@ Model trainModel(const TrainingSet& set, const TrainingOptions& options,
                                        set.subjects[std::size_t(i)].id +
                                        "' (it must be finite and positive)");
     }
-  model.maxTrainingRoughness = roughness.maxCoeff();
+  std::sort(roughness.begin(), roughness.end());
+  model.plausibility.roughness = roughness;
   model.measurementStatistics = measurementStatistics(model.trainingMeasurements);
 
   std::vector<const Vertices*> shapes;
@@ -112,6 +133,10 @@ Model trainModel(const TrainingSet& set, const TrainingOptions& options,
 
   const Eigen::MatrixXd normalised =
       pc.weights.array().rowwise() / model.shapeSpace.sd.transpose().array();
+  PlausibilityReference& reference = model.plausibility;
+  reference.leadingComponents = componentsCarrying(model.shapeSpace.sd, 0.999);
+  reference.leadingMahalanobis = normalised.leftCols(reference.leadingComponents).rowwise().norm();
+  std::sort(reference.leadingMahalanobis.begin(), reference.leadingMahalanobis.end());
   model.featureAnalysis = fitFeatureAnalysis(model.trainingMeasurements, normalised);
   if (progress) progress("feature analysis", 1, 1);
   return model;

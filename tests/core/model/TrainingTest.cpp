@@ -36,7 +36,7 @@ private slots:
     QVERIFY((model.measurementStatistics.mean -
              model.trainingMeasurements.colwise().mean().transpose())
                 .norm() < 1e-9);
-    QVERIFY(model.maxTrainingRoughness > 0.0);
+    QVERIFY(model.maxTrainingRoughness() > 0.0);
 
     // The toy's shapes are (almost) linear in a few modes that the measurements see, so feature
     // analysis predicts a training subject's shape to within a fraction of a millimetre.
