@@ -200,7 +200,12 @@ void defineParts(BodyTemplate& t, const std::vector<int>& dominant) {
     const Vec3 c = centroid(m, f) - k.neckBase;
     const double along = c.dot(neckAxis);
     const double radial = (c - along * neckAxis).norm();
-    const bool inBand = along > apple - 40.0 && along < apple + 40.0 && radial < 130.0;
+    // Behind the axis the band reaches further up and down: the plane's back rises that far on
+    // a short subject whose head sits forward, and drops on one whose neck tilts forward. In
+    // front it stays below the chin.
+    const double back = std::clamp(-c.z() / 60.0, 0.0, 1.0);
+    const bool inBand = along > apple - 40.0 - 20.0 * back && along < apple + 40.0 + 50.0 * back &&
+                        radial < 130.0;
     if (inBand && (s == index(Segment::Torso) || s == index(Segment::Neck) || s == index(Segment::Head)))
       s = index(Segment::Neck);
     else if (s == index(Segment::Neck))
