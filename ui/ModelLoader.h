@@ -31,7 +31,6 @@ public:
 
   // Where trained models are cached; empty disables the cache.
   void setCacheDirectory(const QString& dir) { cacheDir_ = dir; }
-  const QString& cacheDirectory() const { return cacheDir_; }
 
   void load(const ModelSource& source);
   void cancel();

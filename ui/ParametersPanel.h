@@ -18,12 +18,6 @@ class ParametersPanel : public QWidget {
 public:
   explicit ParametersPanel(DesignSession& session, QWidget* parent = nullptr);
 
-  QComboBox* methodBox() const { return method_; }
-  QDoubleSpinBox* lBox() const { return l_; }
-  QDoubleSpinBox* lambdaBox() const { return lambda_; }
-  QSpinBox* sBox() const { return s_; }
-  QSpinBox* iterationsBox() const { return iterations_; }
-
 private:
   void refresh();
   void edited();
