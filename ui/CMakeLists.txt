@@ -1,8 +1,11 @@
 # mensura_ui: Qt6 widgets, the VTK viewport (a QOpenGLWidget hosting
 # vtkGenericOpenGLRenderWindow) and the prediction worker.
 add_library(mensura_ui STATIC
+  Automation.cpp
+  BodyView.cpp
   BuiltInPopulation.cpp
   Design.cpp
+  DesignFiles.cpp
   DesignSession.cpp
   ErrorTable.cpp
   Icons.cpp

@@ -1,7 +1,9 @@
 #include "ui/LatencyProbe.h"
 
-#include "ui/MainWindow.h"
+#include "ui/BodyView.h"
+#include "ui/DesignSession.h"
 #include "ui/MeasurementPanel.h"
+#include "ui/Viewport.h"
 
 #include <QRandomGenerator>
 #include <QSlider>
@@ -23,8 +25,12 @@ double maximum(const std::vector<double>& v) {
 constexpr int burstMoves = 5, burstGapMs = 40;
 } // namespace
 
-LatencyProbe::LatencyProbe(MainWindow& window, int steps)
-    : QObject(&window), window_(window), steps_(steps) {
+LatencyProbe::LatencyProbe(DesignSession& session, const BodyView& body, Viewport& viewport,
+                           MeasurementPanel& panel, int steps, QObject* parent)
+    : QObject(parent), session_(session), body_(body), panel_(panel),
+      firstFrameFrom_(body.shownJob()), steps_(steps) {
+  connect(&viewport, &Viewport::frameDrawn, this, &LatencyProbe::onFrameDrawn);
+  connect(&session_, &DesignSession::resultChanged, this, [this] { finalPending_ = true; });
   poll_.setInterval(5);
   connect(&poll_, &QTimer::timeout, this, &LatencyProbe::stepFinished);
   ticker_.setInterval(10);
@@ -32,7 +38,7 @@ LatencyProbe::LatencyProbe(MainWindow& window, int steps)
   connect(&ticker_, &QTimer::timeout, this, [this] {
     const qint64 now = tickClock_.elapsed();
     // Only while a prediction runs: that is when the GUI could stall.
-    if (lastTick_ >= 0 && !window_.session().isFinal())
+    if (lastTick_ >= 0 && !session_.isFinal())
       tickLateness_.push_back(double(now - lastTick_ - ticker_.interval()));
     lastTick_ = now;
   });
@@ -44,23 +50,35 @@ void LatencyProbe::start() {
   step();
 }
 
+void LatencyProbe::onFrameDrawn() {
+  const qint64 now = session_.now();
+  for (quint64 r = firstFrameFrom_ + 1; r <= body_.shownJob(); ++r)
+    if (const qint64 t = session_.requestTime(r); t >= 0) log_.firstFrame.push_back(double(now - t));
+  firstFrameFrom_ = std::max(firstFrameFrom_, body_.shownJob());
+  if (finalPending_ && session_.result()) {
+    finalPending_ = false;
+    if (const qint64 t = session_.requestTime(session_.result()->id); t >= 0)
+      log_.finalFrame.push_back(double(now - t));
+  }
+}
+
 void LatencyProbe::step() {
-  DesignSession& session = window_.session();
+  DesignSession& session = session_;
   // Sliders of every group but breadths, in turn.
   std::vector<int> rows;
   for (int i = 0; i < session.count(); ++i)
     if (session.definition(i).group != MeasurementGroup::Breadths) rows.push_back(i);
-  QSlider* slider = window_.measurementPanel()->row(rows[std::size_t(step_) % rows.size()])->slider();
+  QSlider* slider = panel_.row(rows[std::size_t(step_) % rows.size()])->slider();
   burst_ = step_ % 2 == 1;
-  finalsBefore_ = window_.latency().finalFrame.size();
-  firstFromRest_ = window_.latency().firstFrame.size();
+  finalsBefore_ = log_.finalFrame.size();
+  firstFromRest_ = log_.firstFrame.size();
   auto* rng = QRandomGenerator::global();
   const int moves = burst_ ? burstMoves : 1;
   for (int k = 0; k < moves; ++k) {
     QTimer::singleShot(k * burstGapMs, this, [this, slider, rng, k, moves] {
       slider->setValue(sliderSteps / 4 + int(rng->bounded(sliderSteps / 2)));
       if (k == moves - 1) {
-        awaited_ = window_.session().latestRequest();
+        awaited_ = session_.latestRequest();
         poll_.start();
       }
     });
@@ -68,8 +86,8 @@ void LatencyProbe::step() {
 }
 
 void LatencyProbe::stepFinished() {
-  const DesignSession& session = window_.session();
-  const LatencyLog& log = window_.latency();
+  const DesignSession& session = session_;
+  const LatencyLog& log = log_;
   // Done when the awaited request's final body has been drawn.
   if (!session.result() || session.result()->id != awaited_ || log.finalFrame.size() <= finalsBefore_)
     return;
@@ -82,7 +100,7 @@ void LatencyProbe::stepFinished() {
     return;
   }
   ticker_.stop();
-  const PredictionWorker::Counters c = window_.session().worker().counters();
+  const PredictionWorker::Counters c = session_.worker().counters();
   const QString json =
       QString("{\"steps\": %1, \"vertices\": %2, \"measurements\": %3,\n"
               " \"fromRest\": {\"moves\": %4, \"firstFrameMedianMs\": %5, \"finalFrameMedianMs\": %6, "

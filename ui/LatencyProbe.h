@@ -16,13 +16,25 @@
 
 namespace mensura::ui {
 
-class MainWindow;
+class BodyView;
+class DesignSession;
+class MeasurementPanel;
+class Viewport;
+
+// Slider-to-frame latencies in ms, one entry per request that reached the frame.
+struct LatencyLog {
+  std::vector<double> firstFrame; // slider move -> first frame showing a newer body
+  std::vector<double> finalFrame; // slider move -> the frame showing its final body
+};
 
 class LatencyProbe : public QObject {
   Q_OBJECT
 public:
-  LatencyProbe(MainWindow& window, int steps);
+  // Moves the panel's sliders and watches the viewport's frames and what the body view shows.
+  LatencyProbe(DesignSession& session, const BodyView& body, Viewport& viewport,
+               MeasurementPanel& panel, int steps, QObject* parent = nullptr);
   void start();
+  const LatencyLog& log() const { return log_; }
 
 signals:
   void done(QString json);
@@ -30,8 +42,14 @@ signals:
 private:
   void step();
   void stepFinished();
+  void onFrameDrawn();
 
-  MainWindow& window_;
+  DesignSession& session_;
+  const BodyView& body_;
+  MeasurementPanel& panel_;
+  LatencyLog log_;
+  quint64 firstFrameFrom_ = 0; // requests after this have not had their first frame
+  bool finalPending_ = false;  // a final result has not reached a frame yet
   int steps_, step_ = 0;
   std::size_t firstFromRest_ = 0, finalsBefore_ = 0;
   std::vector<double> restFirst_, restFinal_, burstFirst_, burstFinal_;

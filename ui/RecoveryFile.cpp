@@ -142,4 +142,49 @@ bool offerRestore(QWidget* parent, DesignSession& session, RecoveryFile& file,
   return true;
 }
 
+// ---- SessionRecovery --------------------------------------------------------------------------
+
+SessionRecovery::SessionRecovery(DesignSession& session, const QString& folder,
+                                 QWidget* dialogParent, QObject* parent)
+    : QObject(parent), session_(session), file_(folder), dialogParent_(dialogParent) {
+  restorePending_ = file_.leftOver().has_value();
+}
+
+SessionRecovery::~SessionRecovery() = default;
+
+void SessionRecovery::setDesignFile(const QString& file) {
+  designFile_ = file;
+  if (autosave_) autosave_->setDesignFile(file);
+}
+
+void SessionRecovery::sessionReady() {
+  if (!file_.isActive() || autosave_ || !session_.hasModel()) return;
+  if (restorePending_) {
+    restorePending_ = false;
+    const Recovery left = *file_.leftOver();
+    if (offerRestore(dialogParent_, session_, file_, left)) {
+      setDesignFile(left.designFile);
+      emit restored(left.designFile);
+    }
+  }
+  autosave_ = std::make_unique<Autosave>(session_, file_);
+  autosave_->setDesignFile(designFile_);
+  const auto failed = [this](const QString& message) {
+    emit autosaveFailed(message, !failedBefore_);
+    failedBefore_ = true;
+  };
+  connect(autosave_.get(), &Autosave::failed, this, failed);
+  // Work done before the autosave started (a restore, a design opened at start) is saved too.
+  try {
+    if (!session_.design().targets.empty()) file_.save(session_.design(), designFile_);
+  } catch (const std::exception& e) {
+    failed(QString::fromStdString(e.what()));
+  }
+}
+
+void SessionRecovery::finishCleanly() {
+  autosave_.reset();
+  file_.discard();
+}
+
 } // namespace mensura::ui

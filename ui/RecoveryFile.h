@@ -13,6 +13,8 @@
 //   if (const auto left = recovery.leftOver()) offerRestore(window, session, recovery, *left);
 //   ...
 //   recovery.discard();                                      // on a clean exit
+//
+// SessionRecovery puts these together for the window.
 
 #include "ui/Design.h"
 
@@ -110,5 +112,42 @@ private:
 // step). On Discard the recovery file is removed. Returns true when restored.
 bool offerRestore(QWidget* parent, DesignSession& session, RecoveryFile& file,
                   const Recovery& recovery);
+
+// The window's recovery: takes a slot in `folder`, offers what a session that did not exit
+// cleanly left there (at once, or as soon as the session has a model), and only then starts
+// the autosave, so that nothing this session saves replaces the left-over design before the
+// user has answered. finishCleanly() (a clean close) removes the file.
+class SessionRecovery : public QObject {
+  Q_OBJECT
+public:
+  // dialogParent: in, the parent of the restore question.
+  SessionRecovery(DesignSession& session, const QString& folder, QWidget* dialogParent,
+                  QObject* parent = nullptr);
+  ~SessionRecovery() override;
+
+  const RecoveryFile& file() const { return file_; }
+  bool isActive() const { return file_.isActive(); }
+  // The design file the work belongs to, stored with the recovery.
+  void setDesignFile(const QString& file);
+  // Call once the session has a model (the offer waits for one).
+  void sessionReady();
+  // Stops the autosave and removes the recovery file: nothing to recover next time.
+  void finishCleanly();
+
+signals:
+  void restored(QString designFile); // the left-over design is the session's now
+  // The recovery file could not be written; `first` is true for the first failure only (a
+  // drag would otherwise raise a dialog every half second).
+  void autosaveFailed(QString message, bool first);
+
+private:
+  DesignSession& session_;
+  RecoveryFile file_;
+  QWidget* dialogParent_;
+  QString designFile_;
+  std::unique_ptr<Autosave> autosave_; // made once a left-over design has been offered
+  bool restorePending_ = false;
+  bool failedBefore_ = false;
+};
 
 } // namespace mensura::ui

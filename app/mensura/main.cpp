@@ -1,5 +1,6 @@
 // mensura: the designer. Options for automation (screenshots, latency runs) are handled by
-// MainWindow::start; this file only parses the command line.
+// ui/Automation; this file only parses the command line.
+#include "ui/Automation.h"
 #include "ui/MainWindow.h"
 #include "ui/SurfaceFormat.h"
 

@@ -6,3 +6,6 @@ mensura_add_test(DesignSessionTest SOURCES DesignSessionTest.cpp TestPopulation.
 mensura_add_test(MainWindowTest SOURCES MainWindowTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI TIMEOUT 300)
 mensura_add_test(RecoveryFileTest SOURCES RecoveryFileTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
 mensura_add_test(ModelLoaderTest SOURCES ModelLoaderTest.cpp LIBRARIES mensura_ui)
+mensura_add_test(BodyViewTest SOURCES BodyViewTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
+mensura_add_test(DesignFilesTest SOURCES DesignFilesTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
+mensura_add_test(AutomationTest SOURCES AutomationTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI TIMEOUT 300)

@@ -6,6 +6,8 @@
 #include "TestPopulation.h"
 #include "core/io/MeshFile.h"
 #include "core/io/TrainingSetFile.h"
+#include "ui/BodyView.h"
+#include "ui/DesignFiles.h"
 #include "ui/ErrorTable.h"
 #include "ui/MeasurementPanel.h"
 #include "ui/RecoveryFile.h"
@@ -109,7 +111,7 @@ private slots:
   void init() {
     session().resetAll();
     session().undoStack()->clear();
-    window_->setColourMap(ColourMap::None);
+    window_->bodyView().setColourMap(ColourMap::None);
     waitForFinal();
   }
   void cleanupTestCase() { window_.reset(); }
@@ -205,15 +207,15 @@ private slots:
     waitForFinal();
     for (const QString name : {"body.ply", "body.obj"}) {
       const QString path = dir_.filePath(name);
-      QVERIFY(window_->exportBody(path, false));
+      QVERIFY(window_->files().exportBody(path, false));
       const TriangleMesh back = readMesh(path.toStdString());
       QCOMPARE(back.vertexCount(), session().model().vertexCount());
       QCOMPARE(back.faces, session().model().faces);
       QVERIFY((back.vertices - session().result()->result.vertices).cwiseAbs().maxCoeff() < 1e-3);
     }
-    window_->setColourMap(ColourMap::DistanceToMean);
+    window_->bodyView().setColourMap(ColourMap::DistanceToMean);
     const QString coloured = dir_.filePath("coloured.ply");
-    QVERIFY(window_->exportBody(coloured, true));
+    QVERIFY(window_->files().exportBody(coloured, true));
     const MeshContents contents = readMeshContents(coloured.toStdString());
     QCOMPARE(int(contents.colors.rows()), session().model().vertexCount());
     QVERIFY(contents.colors.cast<int>().colwise().maxCoeff().maxCoeff() > 0);
@@ -223,8 +225,8 @@ private slots:
     session().setTarget(waist_, 850.0);
     waitForFinal();
     const QString csv = dir_.filePath("report.csv"), json = dir_.filePath("report.json");
-    QVERIFY(window_->exportReport(csv));
-    QVERIFY(window_->exportReport(json));
+    QVERIFY(window_->files().exportReport(csv));
+    QVERIFY(window_->files().exportReport(json));
     QFile f(csv);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QStringList lines = QString(f.readAll()).split('\n', Qt::SkipEmptyParts);
@@ -237,9 +239,9 @@ private slots:
     session().setTarget(waist_, 830.0);
     session().setTarget(stature_, 1750.0);
     const QString path = dir_.filePath("d.mensura-design.json");
-    QVERIFY(window_->saveDesign(path));
+    QVERIFY(window_->files().saveDesign(path));
     session().resetAll();
-    QVERIFY(window_->openDesign(path));
+    QVERIFY(window_->files().openDesign(path));
     QCOMPARE(session().targets()[std::size_t(waist_)], std::optional<double>(830.0));
     QCOMPARE(session().targets()[std::size_t(stature_)], std::optional<double>(1750.0));
     waitForFinal();
@@ -251,22 +253,22 @@ private slots:
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("subjectid,stature,waist_circumference\n1,1700,800\n2,1820,910\n");
     f.close();
-    QVERIFY(window_->importMeasurements(path, 1));
+    QVERIFY(window_->files().importMeasurements(path, 1));
     QCOMPARE(session().targets()[std::size_t(stature_)], std::optional<double>(1820.0));
     QCOMPARE(session().targets()[std::size_t(waist_)], std::optional<double>(910.0));
     session().undoStack()->undo(); // one step
     QVERIFY(!session().targets()[std::size_t(stature_)]);
     window_->setInteractive(false); // a missing row is an error, reported (not a crash)
-    QVERIFY(!window_->importMeasurements(path, 7));
+    QVERIFY(!window_->files().importMeasurements(path, 7));
     QVERIFY(window_->lastError().contains("people.csv"));
     window_->setInteractive(true);
   }
 
   void screenshotShowsTheBodyAndTheMap() {
-    window_->setOverlaysVisible(false); // their blue would count as the map's
+    window_->bodyView().setOverlaysVisible(false); // their blue would count as the map's
     QTest::qWait(100);
     const QString plain = dir_.filePath("plain.png");
-    QVERIFY(window_->saveScreenshot(plain));
+    QVERIFY(window_->files().saveScreenshot(plain));
     const QImage a(plain);
     QVERIFY(!a.isNull());
     QCOMPARE(a.size(), window_->viewport()->size() * window_->viewport()->devicePixelRatio());
@@ -275,20 +277,20 @@ private slots:
 
     session().setTarget(waist_, session().range(waist_).mean + 3 * session().range(waist_).sd);
     waitForFinal();
-    window_->setColourMap(ColourMap::DistanceToMean);
+    window_->bodyView().setColourMap(ColourMap::DistanceToMean);
     QTest::qWait(100);
     const QString mapped = dir_.filePath("mapped.png");
-    QVERIFY(window_->saveScreenshot(mapped));
+    QVERIFY(window_->files().saveScreenshot(mapped));
     const auto [red, blue] = redAndBlue(QImage(mapped));
     // A wider waist than the mean body's: red on the body (outside), and the scale's blue end.
     QVERIFY2(red > red0 + 500, qPrintable(QString("red %1 (before %2)").arg(red).arg(red0)));
     QVERIFY2(blue > blue0 + 100, qPrintable(QString("blue %1 (before %2)").arg(blue).arg(blue0)));
-    window_->setOverlaysVisible(true);
+    window_->bodyView().setOverlaysVisible(true);
   }
 
   void pinnedReferenceIsZeroDistance() {
-    window_->pinReference();
-    QCOMPARE(window_->colourMap(), ColourMap::DistanceToReference);
+    window_->bodyView().pinReference();
+    QCOMPARE(window_->bodyView().colourMap(), ColourMap::DistanceToReference);
     const std::vector<render::Rgb> colours = window_->viewport()->scene().vertexColours();
     // The body against itself: every vertex the map's centre colour.
     for (const render::Rgb& c : colours) QCOMPARE(c, render::divergingColour(0.0, 1.0));
@@ -356,7 +358,7 @@ private slots:
     second.enableRecovery(folder.path());
     answer.stop();
     QVERIFY(offered);
-    QCOMPARE(second.recoveryFile()->path(), leftPath); // the dead session's slot
+    QCOMPARE(second.recovery()->file().path(), leftPath); // the dead session's slot
     QCOMPARE(second.session().targets()[std::size_t(stature_)], std::optional<double>(1800.0));
     QCOMPARE(second.session().targets()[std::size_t(waist_)], std::optional<double>(880.0));
     QVERIFY(second.windowTitle().contains("lost.mensura-design.json"));

@@ -210,6 +210,57 @@ private slots:
     QCOMPARE(failed.count(), 1);
     QVERIFY(failed.at(0).at(0).toString().startsWith(recovery.path()));
   }
+
+  // The window's wiring: the left-over design waits for a model, is offered before anything
+  // autosaves over it, and a clean finish removes the file.
+  void sessionRecoveryOffersOnceTheSessionHasAModel() {
+    QTemporaryDir dir;
+    { RecoveryFile(dir.path()).save(designWithStature(1710), "/designs/c.mensura-design.json"); }
+    DesignSession session;
+    SessionRecovery recovery(session, dir.path(), nullptr);
+    QVERIFY(recovery.isActive());
+    QSignalSpy restored(&recovery, &SessionRecovery::restored);
+    bool shown = false;
+    recovery.sessionReady(); // no model yet: no offer, no autosave
+    QTest::qWait(200);
+    QVERIFY(!shown);
+    QCOMPARE(RecoveryFile::read(recovery.file().path()).design.targets.at("stature"), 1710.0);
+
+    session.setModel(loadedModel());
+    answerOffer("Restore", &shown);
+    recovery.sessionReady();
+    QVERIFY(shown);
+    QCOMPARE(restored.count(), 1);
+    QCOMPARE(restored.at(0).at(0).toString(), QString("/designs/c.mensura-design.json"));
+    QCOMPARE(session.design().targets.at("stature"), 1710.0);
+
+    // The autosave runs now, under the restored design file.
+    const int stature = session.model().measurementSet.indexOf("stature");
+    session.setTarget(stature, 1730.0);
+    QTRY_COMPARE_WITH_TIMEOUT(RecoveryFile::read(recovery.file().path()).design.targets.at("stature"),
+                              1730.0, 4 * Autosave::delayMs);
+    QCOMPARE(RecoveryFile::read(recovery.file().path()).designFile,
+             QString("/designs/c.mensura-design.json"));
+    recovery.finishCleanly();
+    QVERIFY(!QFile::exists(recovery.file().path()));
+  }
+
+  void sessionRecoveryReportsTheFirstFailureAsFirst() {
+    QTemporaryDir dir;
+    DesignSession session;
+    session.setModel(loadedModel());
+    SessionRecovery recovery(session, dir.path(), nullptr);
+    QSignalSpy failed(&recovery, &SessionRecovery::autosaveFailed);
+    recovery.sessionReady();
+    QVERIFY(QDir().mkdir(recovery.file().path())); // the file cannot replace a folder
+    session.setTarget(0, 1000.0);
+    QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 4 * Autosave::delayMs);
+    session.setTarget(0, 1010.0);
+    QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 2, 4 * Autosave::delayMs);
+    QCOMPARE(failed.at(0).at(1).toBool(), true);
+    QCOMPARE(failed.at(1).at(1).toBool(), false);
+    QVERIFY(failed.at(0).at(0).toString().startsWith(recovery.file().path()));
+  }
 };
 
 int main(int argc, char** argv) {
