@@ -4,6 +4,7 @@
 #include "core/io/AtomicFile.h"
 #include "core/io/CsvTable.h"
 #include "core/io/Json.h"
+#include "core/io/MeasurementTargetsFile.h"
 #include "core/io/MeshFile.h"
 #include "ui/Report.h"
 #include "ui/Viewport.h"
@@ -86,33 +87,28 @@ bool DesignFiles::importMeasurements(const QString& csvFile, int row) {
     emit failed(tr("No model"), tr("Open a training set before importing measurements."));
     return false;
   }
-  std::vector<std::pair<int, double>> values;
+  Targets targets;
   if (!tryReport(tr("Could not import the measurements"), [&] {
-        const CsvTable table = CsvTable::read(csvFile.toStdString());
-        if (row < 0 || std::size_t(row) >= table.rowCount())
-          throw InputError(csvFile.toStdString(), "has " + std::to_string(table.rowCount()) +
-                                                      " data rows; row " + std::to_string(row + 1) +
-                                                      " does not exist");
-        for (int i = 0; i < session_.count(); ++i) {
-          const MeasurementDefinition& d = session_.definition(i);
-          // An ANSUR II column, or a column named like the measurement itself.
-          std::optional<std::size_t> column;
-          if (!d.ansurColumn.empty()) column = table.findColumn(d.ansurColumn);
-          if (!column) column = table.findColumn(d.name);
-          if (column) values.emplace_back(i, table.number(std::size_t(row), *column));
-        }
-        if (values.empty())
+        const Model& model = session_.model();
+        if (row < 0) throw InputError(csvFile.toStdString(), "has no data row " + std::to_string(row + 1));
+        targets = targetsFromCsvRow(CsvTable::read(csvFile.toStdString()), std::size_t(row),
+                                    model.measurementSet, &model.measurementStatistics);
+        if (std::none_of(targets.begin(), targets.end(), [](const auto& t) { return t.has_value(); }))
           throw InputError(csvFile.toStdString(),
-                           "has no column that matches a measurement of this model (ANSUR II "
-                           "names such as \"stature\" or the measurement names)");
+                           "has no filled column that matches a measurement of this model "
+                           "(ANSUR II names such as \"stature\" or \"waistcircumference\")");
       }))
     return false;
   const QString name = QFileInfo(csvFile).fileName();
+  int imported = 0;
   session_.undoStack()->beginMacro(tr("Import measurements from %1").arg(name));
-  for (const auto& [i, mm] : values)
-    session_.setTarget(i, mm);
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    if (targets[i]) {
+      session_.setTarget(int(i), *targets[i]);
+      ++imported;
+    }
   session_.undoStack()->endMacro();
-  emit status(tr("Imported %1 measurements from row %2 of %3").arg(values.size()).arg(row + 1).arg(name));
+  emit status(tr("Imported %1 measurements from row %2 of %3").arg(imported).arg(row + 1).arg(name));
   return true;
 }
 

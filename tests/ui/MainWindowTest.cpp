@@ -251,7 +251,7 @@ private slots:
     const QString path = dir_.filePath("people.csv");
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("subjectid,stature,waist_circumference\n1,1700,800\n2,1820,910\n");
+    f.write("subjectid,stature,waistcircumference\n1,1700,800\n2,1820,910\n");
     f.close();
     QVERIFY(window_->files().importMeasurements(path, 1));
     QCOMPARE(session().targets()[std::size_t(stature_)], std::optional<double>(1820.0));
