@@ -6,3 +6,4 @@ mensura_add_test(MakeHumanImporterTest SOURCES MakeHumanImporterTest.cpp TIMEOUT
 mensura_add_test(SynthAnsurStatisticsTest SOURCES SynthAnsurStatisticsTest.cpp)
 mensura_add_test(SynthPopulationTest SOURCES SynthPopulationTest.cpp ExtremeScores.h TIMEOUT 600)
 mensura_add_test(SynthTemplateLandmarksTest SOURCES SynthTemplateLandmarksTest.cpp ExtremeScores.h TIMEOUT 600)
+mensura_add_test(AnsurPercentilesTest SOURCES AnsurPercentilesTest.cpp)
