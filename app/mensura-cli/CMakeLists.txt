@@ -12,6 +12,7 @@ add_executable(mensura-cli
   TrainCommand.cpp PredictCommand.cpp BenchPipeline.cpp
   EvalCommand.cpp
   SynthCommand.cpp
+  ManikinsCommand.cpp
 )
 target_link_libraries(mensura-cli PRIVATE mensura_core mensura_warnings)
 if(TARGET mensura_render) # not in GUI-less builds (the fuzz preset)

@@ -17,6 +17,7 @@ int runTrain(int argc, char** argv);
 int runPredict(int argc, char** argv);
 int runEval(int argc, char** argv);
 int runSynth(int argc, char** argv);
+int runManikins(int argc, char** argv);
 #ifdef MENSURA_CLI_HAS_RENDER
 int runRender(int argc, char** argv);
 #endif
@@ -32,6 +33,8 @@ inline constexpr Subcommand subcommands[] = {
     {"train", "build a model (PCA shape space, feature analysis) from a training set", runTrain},
     {"predict", "predict a body from measurements (JSON or ANSUR CSV rows) with a model",
      runPredict},
+    {"manikins", "the boundary manikins of a population: bodies on a coverage ellipsoid, meshes + CSV",
+     runManikins},
     {"eval", "reproduce the paper's experiments: protocols x methods, JSON/Markdown tables, plots",
      runEval},
 #ifdef MENSURA_CLI_HAS_RENDER

@@ -3,4 +3,4 @@ target_sources(mensura_core PRIVATE
   RbfBiasWhiteKernel.cpp SharedGplvm.cpp SgplvmBodyPredictor.cpp
   ErrorStatistics.cpp CompositePartErrors.cpp SurfaceDistance.cpp ShapeSpaceCheck.cpp
   MethodSuite.cpp EvaluationResult.cpp Evaluation.cpp SmallTrainingSet.cpp
-  JsonReport.cpp MarkdownReport.cpp)
+  JsonReport.cpp MarkdownReport.cpp ManikinFamily.cpp)

@@ -1,2 +1,3 @@
 target_sources(mensura_core PRIVATE FeatureAnalysis.cpp FeatureAnalysisShape.cpp
-  MeasurementInference.cpp Roughness.cpp ScaledBasis.cpp ShapeSpace.cpp Training.cpp)
+  MeasurementInference.cpp Roughness.cpp ScaledBasis.cpp ShapeSpace.cpp Training.cpp
+  BoundaryManikins.cpp)

@@ -5,3 +5,4 @@ mensura_add_test(FeatureAnalysisShapeTest SOURCES FeatureAnalysisShapeTest.cpp T
 mensura_add_test(MeasurementInferenceTest SOURCES MeasurementInferenceTest.cpp)
 mensura_add_test(RoughnessTest SOURCES RoughnessTest.cpp)
 mensura_add_test(TrainingTest SOURCES TrainingTest.cpp ToyPopulation.h)
+mensura_add_test(BoundaryManikinsTest SOURCES BoundaryManikinsTest.cpp)
