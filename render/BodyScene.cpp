@@ -8,6 +8,7 @@
 #include <vtkFloatArray.h>
 #include <vtkLightKit.h>
 #include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -19,7 +20,9 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -328,15 +331,64 @@ std::optional<int> BodyScene::pickMeasurement(double x, double y, double toleran
   return best;
 }
 
-void BodyScene::setView(View view, double aspect, const std::optional<Eigen::AlignedBox3d>& frame) {
-  Eigen::AlignedBox3d box = frame ? *frame : bounds();
-  if (box.isEmpty()) return;
-  // What is drawn beside the body (height rods) is part of the picture too.
+Eigen::AlignedBox3d BodyScene::framingBox() const {
+  Eigen::AlignedBox3d box = bounds();
   for (const OverlayPiece& p : pieces_) {
     if (!overlaysVisible_ && p.measurement != highlight_) continue;
     box.extend(p.from);
     box.extend(p.to);
   }
+  return box;
+}
+
+double BodyScene::framingShare(double aspect) const {
+  const Eigen::AlignedBox3d box = framingBox();
+  if (box.isEmpty()) return 0.0;
+  vtkCamera& camera = *renderer_->GetActiveCamera();
+  aspect = aspect > 0 && std::isfinite(aspect) ? aspect : 1.0;
+  vtkMatrix4x4* m = camera.GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  // Normalised device coordinates: [-1, 1] on both axes; the scalar bar takes the right part.
+  const double barShare = hasColourMap() ? 0.2 : 0.0;
+  double share = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d c = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+    double p[4] = {c.x(), c.y(), c.z(), 1.0}, q[4];
+    m->MultiplyPoint(p, q);
+    if (!(q[3] > 0.0)) return std::numeric_limits<double>::infinity(); // behind the camera
+    const double x = q[0] / q[3], y = q[1] / q[3];
+    // Centred on the part beside the bar: x in [-1, 1 - 2 barShare].
+    const double left = -1.0, right = 1.0 - 2.0 * barShare;
+    const double xShare = 2.0 * std::abs(x - 0.5 * (left + right)) / (right - left);
+    share = std::max({share, xShare, std::abs(y)});
+  }
+  return share;
+}
+
+void BodyScene::frame(double aspect) {
+  const Eigen::AlignedBox3d box = framingBox();
+  if (box.isEmpty()) return;
+  vtkCamera& camera = *renderer_->GetActiveCamera();
+  double position[3], focal[3], up[3];
+  camera.GetPosition(position);
+  camera.GetFocalPoint(focal);
+  camera.GetViewUp(up);
+  const Eigen::Vector3d towards =
+      Eigen::Vector3d(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]);
+  if (!(towards.norm() > 0)) return;
+  const double barShare = hasColourMap() ? 0.2 : 0.0;
+  aimCamera(camera, box, {towards.normalized(), Eigen::Vector3d(up[0], up[1], up[2])},
+            aspect * (1.0 - barShare));
+  camera.SetWindowCenter(barShare, 0.0);
+  renderer_->ResetCameraClippingRange();
+}
+
+void BodyScene::setView(View view, double aspect, const std::optional<Eigen::AlignedBox3d>& frame) {
+  Eigen::AlignedBox3d box = framingBox();
+  if (frame) {
+    box = *frame;
+    box.extend(framingBox()); // the common box, with this scene's overlays
+  }
+  if (box.isEmpty()) return;
   vtkCamera& camera = *renderer_->GetActiveCamera();
   // With a scalar bar on the right, the body is framed in the rest of the viewport.
   const double barShare = hasColourMap() ? 0.2 : 0.0;

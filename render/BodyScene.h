@@ -90,6 +90,16 @@ public:
   // The front view (what "reset view" means).
   void resetView(double aspect) { setView(View::Front, aspect); }
 
+  // The box a view frames: the body and what is drawn beside it (height rods).
+  Eigen::AlignedBox3d framingBox() const;
+  // How much of the viewport (aspect width/height) the framing box's projection spans at the
+  // current camera: the larger of its width and height shares, in the part of the viewport
+  // beside the scalar bar; above 1 (or the box behind the camera) it does not fit. 0 when empty.
+  double framingShare(double aspect) const;
+  // Re-aims the camera along its current direction and up so that the framing box fits, as
+  // setView does for a standard view.
+  void frame(double aspect);
+
   void setBackground(const Eigen::Vector3d& bottom, const Eigen::Vector3d& top);
 
 private:

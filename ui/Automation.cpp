@@ -17,7 +17,7 @@ bool StartupOptions::isAutomated() const {
 ModelSource StartupOptions::modelSource() const {
   if (!model.isEmpty()) return {ModelSource::Kind::ModelFile, model};
   if (!set.isEmpty()) return {ModelSource::Kind::TrainingSet, set};
-  return {ModelSource::Kind::BuiltIn, {}};
+  return {ModelSource::Kind::BuiltIn, {}, sex.value_or(synth::SexMix::Mixed)};
 }
 
 Automation::Automation(Parts parts, QObject* parent) : QObject(parent), parts_(parts) {

@@ -33,12 +33,14 @@ struct StartupOptions {
   std::optional<render::View> view;
   std::optional<render::LengthUnit> unit;
   bool noCache = false;
+  std::optional<synth::SexMix> sex; // the built-in population's; unset: remembered, else both
   int latencyRuns = 0; // > 0: measure slider-to-frame latency this often, print, exit
   QString recoveryFolder; // "" = RecoveryFile::defaultFolder() (interactive starts only)
 
   // Started by a script (screenshots, --quit, a latency run): no dialogs, no recovery file.
   bool isAutomated() const;
-  // The model to open first: the model file, else the set, else the built-in population.
+  // The model to open first: the model file, else the set, else the built-in population (of
+  // `sex`, both when unset).
   ModelSource modelSource() const;
 };
 

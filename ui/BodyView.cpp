@@ -72,6 +72,7 @@ void BodyView::onShapeChanged(quint64 id) {
   }
   shownJob_ = std::max(shownJob_, id);
   updateColourMap(false);
+  viewport_.keepFramed(); // a tall or wide body stays in view
   viewport_.refresh();
 }
 
@@ -81,6 +82,7 @@ void BodyView::onResultChanged() {
   const bool firstOverlays = viewport_.scene().overlays().empty();
   updateOverlays();
   if (firstOverlays) viewport_.reframe(); // the height rods beside the body
+  viewport_.keepFramed();
   viewport_.refresh();
 }
 

@@ -7,14 +7,18 @@ add_library(mensura_ui STATIC
   Design.cpp
   DesignFiles.cpp
   DesignSession.cpp
+  DisplayValue.cpp
   ErrorTable.cpp
   Icons.cpp
   LatencyProbe.cpp
+  ManikinDialog.cpp
   MainWindow.cpp
   MeasurementPanel.cpp
   ModelLoader.cpp
   ParametersPanel.cpp
+  PopulationChoice.cpp
   PredictionWorker.cpp
+  Presets.cpp
   RecoveryFile.cpp
   Report.cpp
   SurfaceFormat.cpp

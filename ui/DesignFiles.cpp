@@ -155,6 +155,7 @@ bool DesignFiles::exportReport(const QString& file) {
 }
 
 bool DesignFiles::saveScreenshot(const QString& file) {
+  viewport_.frameBody(); // a screenshot shows the whole body, whatever the camera did
   if (!tryReport(tr("Could not save the screenshot"),
                  [&] { writePng(viewport_.grabFramebuffer(), file); }))
     return false;

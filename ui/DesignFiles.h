@@ -2,7 +2,7 @@
 // The designer's files: designs (open, save, save as), measurements imported from one row of an
 // ANSUR II style CSV (through core's targetsFromCsvRow, so the designer and `predict --csv`
 // accept the same files), the body and the report exported, and screenshots of the view or the
-// window. Each operation returns false after reporting why as failed(title, message) (the
+// window (a screenshot of the view frames the whole body first). Each operation returns false after reporting why as failed(title, message) (the
 // window shows a dialog or writes stderr); successes are announced by status(). The ask*
 // functions show the file dialog first and do nothing when it is cancelled.
 

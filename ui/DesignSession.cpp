@@ -1,41 +1,58 @@
 #include "ui/DesignSession.h"
 
+#include "core/io/MeasurementTargetsFile.h"
+#include "ui/DisplayValue.h"
+
 #include <QUndoCommand>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace mensura::ui {
 
 namespace {
 
+// One measurement's target, and with the symmetry link its other side's, in one step.
 class SetTargetCommand : public QUndoCommand {
 public:
-  SetTargetCommand(DesignSession& session, int index, std::optional<double> before,
-                   std::optional<double> after, int mergeKey)
-      : session_(session), index_(index), before_(before), after_(after), mergeKey_(mergeKey) {
+  struct Change {
+    int index;
+    std::optional<double> before, after;
+  };
+  SetTargetCommand(DesignSession& session, std::vector<Change> changes, int mergeKey)
+      : session_(session), changes_(std::move(changes)), mergeKey_(mergeKey) {
     updateText();
   }
-  void undo() override { session_.applyTarget(index_, before_); }
-  void redo() override { session_.applyTarget(index_, after_); }
+  void undo() override { apply(false); }
+  void redo() override { apply(true); }
   int id() const override { return mergeKey_ ? 1 : -1; }
   bool mergeWith(const QUndoCommand* other) override {
     const auto* o = dynamic_cast<const SetTargetCommand*>(other);
-    if (!o || o->index_ != index_ || o->mergeKey_ != mergeKey_) return false;
-    after_ = o->after_;
+    if (!o || o->mergeKey_ != mergeKey_ || o->changes_.size() != changes_.size()) return false;
+    for (std::size_t c = 0; c < changes_.size(); ++c)
+      if (o->changes_[c].index != changes_[c].index) return false;
+    for (std::size_t c = 0; c < changes_.size(); ++c) changes_[c].after = o->changes_[c].after;
     updateText();
     return true;
   }
 
 private:
+  void apply(bool forward) {
+    std::vector<std::pair<int, std::optional<double>>> targets;
+    for (const Change& c : changes_) targets.emplace_back(c.index, forward ? c.after : c.before);
+    session_.applyTargets(targets);
+  }
   void updateText() {
-    const QString label = QString::fromStdString(session_.definition(index_).label);
-    setText(after_ ? QObject::tr("%1 to %2").arg(label, formatLength(*after_, session_.unit()))
-                   : QObject::tr("Unpin %1").arg(label));
+    const Change& c = changes_.front();
+    const MeasurementDefinition& d = session_.definition(c.index);
+    const QString label = QString::fromStdString(d.label) +
+                          (changes_.size() > 1 ? QObject::tr(" (both sides)") : QString());
+    setText(c.after ? QObject::tr("%1 to %2").arg(label, formatValue(d, *c.after, session_.unit()))
+                    : QObject::tr("Unpin %1").arg(label));
   }
   DesignSession& session_;
-  int index_;
-  std::optional<double> before_, after_;
+  std::vector<Change> changes_;
   int mergeKey_;
 };
 
@@ -59,6 +76,15 @@ QString formatLength(double mm, render::LengthUnit unit, bool withUnit) {
   const QString number =
       QString::number(render::fromMillimetres(mm, unit), 'f', render::displayDecimals(unit));
   return withUnit ? number + " " + render::symbol(unit) : number;
+}
+
+MeasurementRange sliderRange(const Model& model, int i) {
+  MeasurementRange r;
+  r.mean = model.measurementStatistics.mean(i);
+  r.sd = std::sqrt(std::max(model.measurementStatistics.covariance(i, i), 0.0));
+  r.low = std::max(r.mean - 4 * r.sd, 0.05 * r.mean);
+  r.high = std::max(r.mean + 4 * r.sd, r.low + 1.0);
+  return r;
 }
 
 LoadedModel prepareModel(std::shared_ptr<const Model> model, QString source) {
@@ -98,13 +124,31 @@ void DesignSession::setModel(LoadedModel model) {
   ranges_.assign(std::size_t(m.measurementCount()), {});
   targets_.assign(std::size_t(m.measurementCount()), std::nullopt);
   for (int i = 0; i < m.measurementCount(); ++i) {
-    MeasurementRange& r = ranges_[std::size_t(i)];
-    r.mean = m.measurementStatistics.mean(i);
-    r.sd = std::sqrt(std::max(m.measurementStatistics.covariance(i, i), 0.0));
-    r.low = std::max(r.mean - 4 * r.sd, 0.05 * r.mean);
-    r.high = std::max(r.mean + 4 * r.sd, r.low + 1.0);
+    ranges_[std::size_t(i)] = sliderRange(m, i);
     if (const auto it = kept.find(definition(i).name); it != kept.end())
       targets_[std::size_t(i)] = it->second;
+  }
+  // The training subjects' Mahalanobis distances, for typicalityPercentile.
+  {
+    const MeasurementStatistics& st = m.measurementStatistics;
+    const double ridge = 1e-6 * st.covariance.trace() / std::max<Eigen::Index>(st.covariance.rows(), 1);
+    measurementCovariance_.compute(st.covariance +
+                                   ridge * Eigen::MatrixXd::Identity(st.covariance.rows(), st.covariance.cols()));
+    trainingDistances_.clear();
+    for (Eigen::Index s = 0; s < m.trainingMeasurements.rows(); ++s) {
+      const Eigen::VectorXd d = m.trainingMeasurements.row(s).transpose() - st.mean;
+      trainingDistances_.push_back(std::sqrt(std::max(d.dot(measurementCovariance_.solve(d)), 0.0)));
+    }
+    std::sort(trainingDistances_.begin(), trainingDistances_.end());
+  }
+  // The other side of every "_left" / "_right" pair.
+  otherSide_.assign(std::size_t(m.measurementCount()), -1);
+  for (int i = 0; i < m.measurementCount(); ++i) {
+    const std::string& name = definition(i).name;
+    for (const auto& [from, to] : {std::pair{"_left", "_right"}, std::pair{"_right", "_left"}})
+      if (name.size() > std::strlen(from) && name.ends_with(from))
+        otherSide_[std::size_t(i)] =
+            m.measurementSet.indexOf(name.substr(0, name.size() - std::strlen(from)) + to);
   }
   undo_.clear();
   shape_.reset();
@@ -117,15 +161,60 @@ void DesignSession::setModel(LoadedModel model) {
 
 void DesignSession::setTarget(int i, std::optional<double> mm, int mergeKey) {
   if (i < 0 || i >= count()) return;
-  const std::optional<double> before = targets_[std::size_t(i)];
-  if (before == mm) return;
-  undo_.push(new SetTargetCommand(*this, i, before, mm, mergeKey));
+  std::vector<SetTargetCommand::Change> changes{{i, targets_[std::size_t(i)], mm}};
+  if (const int other = symmetric_ ? otherSide(i) : -1; other >= 0)
+    changes.push_back({other, targets_[std::size_t(other)], mm});
+  if (std::all_of(changes.begin(), changes.end(), [](const auto& c) { return c.before == c.after; }))
+    return;
+  undo_.push(new SetTargetCommand(*this, std::move(changes), mergeKey));
+}
+
+void DesignSession::setTargetUnlinked(int i, std::optional<double> mm) {
+  if (targets_[std::size_t(i)] == mm) return;
+  undo_.push(new SetTargetCommand(*this, {{i, targets_[std::size_t(i)], mm}}, 0));
 }
 
 void DesignSession::applyTarget(int i, std::optional<double> mm) {
-  targets_[std::size_t(i)] = mm;
-  emit targetChanged(i);
+  applyTargets({{i, mm}});
+}
+
+void DesignSession::applyTargets(const std::vector<std::pair<int, std::optional<double>>>& changes) {
+  for (const auto& [i, mm] : changes) targets_[std::size_t(i)] = mm;
+  for (const auto& [i, mm] : changes) emit targetChanged(i);
   requestPrediction();
+}
+
+int DesignSession::otherSide(int i) const {
+  return i >= 0 && std::size_t(i) < otherSide_.size() ? otherSide_[std::size_t(i)] : -1;
+}
+
+void DesignSession::setSymmetric(bool on) {
+  if (on == symmetric_) return;
+  symmetric_ = on;
+  emit symmetricChanged(on);
+}
+
+void DesignSession::setPopulationSex(AnsurGroup sex) {
+  if (sex == populationSex_) return;
+  populationSex_ = sex;
+  emit populationSexChanged();
+}
+
+double DesignSession::typicalityPercentile(const Eigen::VectorXd& measurements) const {
+  if (!hasModel() || trainingDistances_.empty() ||
+      measurements.size() != model_.model->measurementStatistics.mean.size())
+    return 0.0;
+  const Eigen::VectorXd d = measurements - model_.model->measurementStatistics.mean;
+  const double distance = std::sqrt(std::max(d.dot(measurementCovariance_.solve(d)), 0.0));
+  const auto closer = std::lower_bound(trainingDistances_.begin(), trainingDistances_.end(), distance);
+  return 100.0 * double(closer - trainingDistances_.begin()) / double(trainingDistances_.size());
+}
+
+std::optional<double> DesignSession::percentile(int i, double value) const {
+  if (i < 0 || i >= count()) return std::nullopt;
+  const std::string column = ansurColumnOf(definition(i));
+  if (column.empty()) return std::nullopt;
+  return ansurPercentile(populationSex_, column, value);
 }
 
 void DesignSession::resetAll() {
@@ -133,7 +222,7 @@ void DesignSession::resetAll() {
     return;
   undo_.beginMacro(tr("Reset all measurements"));
   for (int i = 0; i < count(); ++i)
-    setTarget(i, std::nullopt);
+    setTargetUnlinked(i, std::nullopt);
   undo_.endMacro();
 }
 
@@ -153,8 +242,9 @@ QStringList DesignSession::applyDesign(const Design& design) {
   for (const auto& [name, value] : design.targets)
     if (model_.model->measurementSet.indexOf(name) < 0) unknown << QString::fromStdString(name);
   for (int i = 0; i < count(); ++i) {
+    // As saved: a design may be asymmetric whatever the link.
     const auto it = design.targets.find(definition(i).name);
-    setTarget(i, it == design.targets.end() ? std::nullopt : std::optional<double>(it->second));
+    setTargetUnlinked(i, it == design.targets.end() ? std::nullopt : std::optional<double>(it->second));
   }
   PredictionParameters p = parameters_;
   p.method = design.parameters.method;

@@ -6,12 +6,15 @@
 
 #include "core/fit/Predictor.h"
 #include "core/measure/Measurer.h"
+#include "core/population/AnsurPercentiles.h"
 #include "ui/Design.h"
 #include "ui/PredictionWorker.h"
 
 #include <QElapsedTimer>
 #include <QObject>
 #include <QUndoStack>
+
+#include <Eigen/Cholesky>
 
 #include <map>
 #include <memory>
@@ -25,6 +28,11 @@ struct MeasurementRange {
   double low = 0, high = 0; // mean -+ 4 sd, at least a little above 0
   bool contains(double mm) const { return mm >= low && mm <= high; }
 };
+
+// The designer's one source of slider ranges (the plausible-range policy: the model
+// population's +-4 SD). Every range the UI shows comes from here, so that a policy in core can
+// replace it in one place.
+MeasurementRange sliderRange(const Model& model, int measurement);
 
 // A loaded model with what predicting and drawing on it needs, built once (off the GUI thread:
 // the predictor factorises the stage-2 system).
@@ -53,7 +61,8 @@ public:
   const MeasurementDefinition& definition(int i) const;
 
   // Edits; each is one undo step. Slider drags pass the same non-zero mergeKey for every step of
-  // one drag, so that a drag undoes as one edit.
+  // one drag, so that a drag undoes as one edit. With the symmetry link on, a left or right
+  // measurement sets its other side too, in the same step.
   const Targets& targets() const { return targets_; }
   void setTarget(int i, std::optional<double> mm, int mergeKey = 0);
   void resetAll(); // unpins every measurement
@@ -63,6 +72,25 @@ public:
   QStringList applyDesign(const Design& design);
   Design design() const;
   QUndoStack* undoStack() { return &undo_; }
+
+  // Left/right link (on by default): the measurement of the other side ("..._left" and
+  // "..._right"), or -1.
+  bool symmetric() const { return symmetric_; }
+  void setSymmetric(bool on);
+  int otherSide(int i) const;
+
+  // The ANSUR II group the sliders' percentiles refer to: the sex of the population.
+  AnsurGroup populationSex() const { return populationSex_; }
+  void setPopulationSex(AnsurGroup sex);
+  // The value's percentile (0..100) in that group of ANSUR II, or nullopt for a measurement
+  // without an ANSUR II column.
+  std::optional<double> percentile(int i, double value) const;
+
+  // How unusual a body is among the training subjects: the share (0..100) of them whose
+  // measurements lie closer to the training mean than `measurements` do, by Mahalanobis
+  // distance under the training measurements' covariance (lightly regularised: left and right
+  // may be identical). measurements: in, one per model measurement (mm).
+  double typicalityPercentile(const Eigen::VectorXd& measurements) const;
 
   // Display unit (a view setting: not undoable, remembered by the main window).
   render::LengthUnit unit() const { return unit_; }
@@ -84,6 +112,7 @@ public:
 
   // Internal (used by the undo commands): set without recording.
   void applyTarget(int i, std::optional<double> mm);
+  void applyTargets(const std::vector<std::pair<int, std::optional<double>>>& changes);
   void applyParameters(const PredictionParameters& parameters);
 
 signals:
@@ -91,6 +120,8 @@ signals:
   void targetChanged(int i);
   void parametersChanged();
   void unitChanged();
+  void symmetricChanged(bool on);
+  void populationSexChanged();
   // A newer shape is available (stage, and whether it is the last of its stage).
   void shapeChanged(quint64 id, mensura::Stage stage, bool stageFinished);
   void resultChanged(); // a final result (of the latest request) arrived
@@ -105,8 +136,15 @@ private:
   void onFinished(std::shared_ptr<const PredictionOutput> output);
   void onFailed(quint64 id, QString message);
 
+  void setTargetUnlinked(int i, std::optional<double> mm);
+
   LoadedModel model_;
   std::vector<MeasurementRange> ranges_;
+  std::vector<int> otherSide_;
+  Eigen::LDLT<Eigen::MatrixXd> measurementCovariance_;
+  std::vector<double> trainingDistances_; // sorted
+  bool symmetric_ = true;
+  AnsurGroup populationSex_ = AnsurGroup::Mixed;
   Targets targets_;
   PredictionParameters parameters_;
   render::LengthUnit unit_ = render::LengthUnit::Centimetre;

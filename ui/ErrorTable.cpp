@@ -1,6 +1,7 @@
 #include "ui/ErrorTable.h"
 
 #include "render/ColorMaps.h"
+#include "ui/DisplayValue.h"
 
 #include <QHeaderView>
 
@@ -29,10 +30,13 @@ ErrorTable::ErrorTable(DesignSession& session, QWidget* parent)
   setSelectionBehavior(QAbstractItemView::SelectRows);
   setSelectionMode(QAbstractItemView::SingleSelection);
   verticalHeader()->hide();
+  // Every column as wide as its contents, so that no name is cut ("Lower leg length, left"
+  // and "..., right" differ only at the end); a narrow dock scrolls sideways instead.
   horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  horizontalHeader()->setSectionResizeMode(Name, QHeaderView::Stretch);
+  horizontalHeader()->setStretchLastSection(true);
+  setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   setWordWrap(false);
-  setTextElideMode(Qt::ElideRight);
+  setTextElideMode(Qt::ElideNone);
   verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
   setAlternatingRowColors(true);
   // Catalogue order until the user clicks a column header.
@@ -41,7 +45,8 @@ ErrorTable::ErrorTable(DesignSession& session, QWidget* parent)
   connect(&session_, &DesignSession::resultChanged, this, &ErrorTable::refresh);
   connect(&session_, &DesignSession::unitChanged, this, &ErrorTable::refresh);
   connect(&session_, &DesignSession::modelChanged, this, &ErrorTable::refresh);
-  connect(this, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
+  // One click on a row goes to its slider.
+  connect(this, &QTableWidget::cellClicked, this, [this](int row, int) {
     if (QTableWidgetItem* it = item(row, Name))
       emit measurementActivated(it->data(Qt::UserRole).toInt());
   });
@@ -59,8 +64,8 @@ void ErrorTable::refresh() {
   const QString u = render::symbol(unit);
   // Two-line headers keep the number columns narrow, so the names are readable in the dock.
   setHorizontalHeaderLabels({tr("Measurement"), tr("Target\n(%1)").arg(u),
-                             tr("Achieved\n(%1)").arg(u), tr("Error\n(mm)"), tr("Error\n(%)"),
-                             tr("Source")});
+                             tr("Achieved\n(%1)").arg(u), tr("Error\n(%1)").arg(u),
+                             tr("Error\n(%)"), tr("Source")});
   const auto result = session_.result();
   const bool sorting = isSortingEnabled();
   setSortingEnabled(false);
@@ -83,21 +88,21 @@ void ErrorTable::refresh() {
       worstError = std::abs(error);
       worstPinned = pinned;
     }
-    auto* name = new QTableWidgetItem(QString::fromStdString(session_.definition(i).label));
+    const MeasurementDefinition& d = session_.definition(i);
+    auto* name = new QTableWidgetItem(QString::fromStdString(d.label));
     name->setData(Qt::UserRole, i);
-    name->setToolTip(name->text()); // elided in a narrow dock
+    name->setToolTip(QString::fromStdString(d.name));
     setItem(i, Name, name);
-    setItem(i, Target, new NumberItem(o.target, formatLength(o.target, unit, false)));
-    setItem(i, Achieved, new NumberItem(o.achieved, formatLength(o.achieved, unit, false)));
-    auto* e = new NumberItem(std::abs(error),
-                             QString("%1%2").arg(error >= 0 ? "+" : "").arg(error, 0, 'f', 2));
+    setItem(i, Target, new NumberItem(o.target, formatValue(d, o.target, unit, false)));
+    setItem(i, Achieved, new NumberItem(o.achieved, formatValue(d, o.achieved, unit, false)));
+    auto* e = new NumberItem(std::abs(error), formatSignedValue(d, error, unit, 0, false));
     if (pinned) {
       const render::Rgb c = render::errorColour(error);
       e->setForeground(QColor(c[0], c[1], c[2]).darker(130));
     }
     setItem(i, ErrorMm, e);
     const double percent = o.target > 0 ? 100.0 * error / o.target : 0.0;
-    setItem(i, ErrorPercent, new NumberItem(std::abs(percent), QString::number(percent, 'f', 2)));
+    setItem(i, ErrorPercent, new NumberItem(std::abs(percent), formatSigned(percent, 2)));
     setItem(i, Source, new QTableWidgetItem(pinned ? tr("set") : tr("inferred")));
   }
   if (worst_ >= 0) {

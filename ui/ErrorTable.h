@@ -1,7 +1,8 @@
 #pragma once
-// The error table: every measurement with its target, the achieved value, the error in mm and
-// in %, and its source (set by the designer, or inferred). Sortable by any column; the worst
-// pinned measurement is highlighted. Double-clicking a row asks to focus that measurement.
+// The error table: every measurement with its full name, its target, the achieved value and the
+// error in the display unit and in %, and its source (set by the designer, or inferred).
+// Sortable by any column; the worst pinned measurement is highlighted. A click on a row asks to
+// focus that measurement's slider.
 
 #include "ui/DesignSession.h"
 

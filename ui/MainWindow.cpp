@@ -1,16 +1,22 @@
 #include "ui/MainWindow.h"
 
 #include "ui/Automation.h"
+#include "ui/BuiltInPopulation.h"
 #include "ui/BodyView.h"
 #include "ui/DesignFiles.h"
 #include "ui/ErrorTable.h"
 #include "ui/Icons.h"
+#include "ui/ManikinDialog.h"
 #include "ui/MeasurementPanel.h"
 #include "ui/ParametersPanel.h"
+#include "ui/PopulationChoice.h"
+#include "ui/Presets.h"
 #include "ui/RecoveryFile.h"
 #include "ui/Viewport.h"
 
 #include <QAction>
+#include <QCheckBox>
+#include <QDir>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -26,6 +32,7 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -69,6 +76,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addWidget(statusText_, 1);
   statusBar()->addPermanentWidget(shapeNote_);
   statusBar()->addPermanentWidget(progress_);
+  cancelLoad_ = new QPushButton(tr("Cancel"), this);
+  cancelLoad_->setToolTip(tr("Stop opening the population; the current one stays"));
+  cancelLoad_->hide();
+  statusBar()->addPermanentWidget(cancelLoad_);
+  connect(cancelLoad_, &QPushButton::clicked, this, [this] {
+    loader_.cancel();
+    cancelLoad_->hide();
+    progress_->hide();
+    statusText_->setText(tr("Opening cancelled"));
+  });
 
   const QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
   loader_.setCacheDirectory(cache.isEmpty() ? QString() : QDir(cache).filePath("models"));
@@ -77,6 +94,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     progress_->show();
     progress_->setRange(0, std::max(total, 1));
     progress_->setValue(done);
+    cancelLoad_->show();
   });
   connect(&loader_, &ModelLoader::loaded, this, &MainWindow::onModelLoaded);
   connect(&loader_, &ModelLoader::failed, this, &MainWindow::onModelFailed);
@@ -146,6 +164,32 @@ void MainWindow::buildDocks() {
   bar->addStretch(1);
   bar->addWidget(resetAll);
   leftLayout->addLayout(bar);
+  // The population: who the body, the sliders' ranges and the percentiles are of.
+  auto* people = new QHBoxLayout;
+  populationBox_ = new QComboBox(leftContent);
+  populationBox_->setObjectName("population");
+  for (const synth::SexMix s : {synth::SexMix::Female, synth::SexMix::Male, synth::SexMix::Mixed})
+    populationBox_->addItem(tr("Built-in: %1").arg(describe(s)), int(s));
+  populationBox_->setToolTip(tr("The built-in population of women, of men or of both: the "
+                                "body, the slider ranges and the percentiles follow it"));
+  connect(populationBox_, &QComboBox::activated, this, [this] {
+    const QVariant sex = populationBox_->currentData();
+    if (!sex.isValid()) return; // the "other" entry
+    const ModelSource s{ModelSource::Kind::BuiltIn, {}, static_cast<synth::SexMix>(sex.toInt())};
+    rememberPopulation(s);
+    openModelSource(s);
+  });
+  auto* link = new QCheckBox(tr("Link left and right"), leftContent);
+  link->setObjectName("symmetry");
+  link->setChecked(session_.symmetric());
+  link->setToolTip(tr("Editing a left or right measurement sets the other side too. Turn it off "
+                      "for an asymmetric body."));
+  connect(link, &QCheckBox::toggled, &session_, &DesignSession::setSymmetric);
+  connect(&session_, &DesignSession::symmetricChanged, link, &QCheckBox::setChecked);
+  people->addWidget(new QLabel(tr("Population"), leftContent));
+  people->addWidget(populationBox_, 1);
+  people->addWidget(link);
+  leftLayout->addLayout(people);
   panel_ = new MeasurementPanel(session_, leftContent);
   leftLayout->addWidget(panel_, 1);
   left->setWidget(leftContent);
@@ -171,9 +215,7 @@ void MainWindow::buildActions() {
   QToolBar* tools = addToolBar(tr("Tools"));
   tools->setObjectName("tools");
 
-  file->addAction(tr("Open &built-in population"), this, [this] {
-    openModelSource({ModelSource::Kind::BuiltIn, {}});
-  });
+  file->addAction(tr("Choose &population..."), this, &MainWindow::choosePopulation);
   QAction* openSet = file->addAction(tr("Open &training set..."), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a training-set folder"));
     if (!dir.isEmpty()) openModelSource({ModelSource::Kind::TrainingSet, dir});
@@ -200,9 +242,9 @@ void MainWindow::buildActions() {
   file->addAction(tr("Export body with &colours..."), files_,
                   [this] { files_->askExportBody(true); });
   file->addAction(tr("Export &report..."), files_, &DesignFiles::askExportReport);
-  QAction* shot =
-      file->addAction(tr("Save &screenshot..."), files_, &DesignFiles::askSaveScreenshot);
-  shot->setShortcut(QKeySequence(tr("Ctrl+P")));
+  file->addAction(tr("Boundary &manikins..."), this, &MainWindow::showManikinDialog);
+  // No shortcut: Ctrl+P is Print everywhere else.
+  file->addAction(tr("Save &screenshot..."), files_, &DesignFiles::askSaveScreenshot);
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
@@ -210,11 +252,18 @@ void MainWindow::buildActions() {
   QAction* undo = session_.undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = session_.undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
+  // Linux desktops use both: Ctrl+Shift+Z (GNOME, KDE) and Ctrl+Y (the habit from elsewhere).
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
   edit->addAction(tr("Reset &all measurements"), &session_, &DesignSession::resetAll);
+  QMenu* presets = edit->addMenu(tr("&Presets"));
+  presets->setToolTipsVisible(true);
+  for (const Preset& p : standardPresets()) {
+    QAction* a = presets->addAction(p.name(), this, [this, p] { applyPreset(p); });
+    a->setToolTip(tr("Stature %1 (ANSUR II), the rest inferred").arg(p.statureMm() / 10, 0, 'f', 1));
+  }
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   const struct {
@@ -236,6 +285,16 @@ void MainWindow::buildActions() {
   tools->addAction(resetView);
   view->addSeparator();
   tools->addSeparator();
+
+  autoFrameAction_ = view->addAction(tr("&Auto-frame"));
+  autoFrameAction_->setCheckable(true);
+  autoFrameAction_->setChecked(true);
+  autoFrameAction_->setToolTip(tr("Keep the whole body in view as it changes"));
+  connect(autoFrameAction_, &QAction::toggled, this, [this](bool on) {
+    viewport_->setAutoFrame(on);
+    QSettings().setValue("view/autoFrame", on);
+  });
+  tools->addAction(autoFrameAction_);
 
   overlaysAction_ = view->addAction(tr("Measurement &overlays"));
   overlaysAction_->setCheckable(true);
@@ -288,6 +347,7 @@ void MainWindow::restoreSettings() {
           render::lengthUnitFromString(settings.value("unit", "cm").toString().toStdString()))
     session_.setUnit(*u);
   unitBox_->setCurrentIndex(unitBox_->findData(int(session_.unit())));
+  autoFrameAction_->setChecked(settings.value("view/autoFrame", true).toBool());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -379,12 +439,25 @@ void MainWindow::updateStatus() {
         r.featureAnalysis.milliseconds + r.stage1.milliseconds + r.stage2.milliseconds;
     statusText_->setText(
         tr("Done in %1 ms (method %2)").arg(ms, 0, 'f', 0).arg(toString(r.method)));
-    const double sd = r.mahalanobis;
-    shapeNote_->setText(tr("%1 SD from the average body").arg(sd, 0, 'f', 1));
-    // Past this the body is unlike any in the training set: say so, do not refuse.
-    const double unusual = 1.5 * std::sqrt(double(session_.model().componentCount()));
-    shapeNote_->setStyleSheet(sd > unusual ? "color: rgb(200,90,0); font-weight: bold;" : "");
-    shapeNote_->setToolTip(sd > unusual ? tr("Far outside the training population") : QString());
+    // How unusual the body is: where its measurements' distance from the training mean ranks
+    // among the training subjects' own. (The shape's distance over all PCA components is no
+    // guide: with 199 components a typical subject lies 14 SD out.)
+    Eigen::VectorXd achieved(Eigen::Index(r.measurements.size()));
+    for (std::size_t i = 0; i < r.measurements.size(); ++i) achieved[Eigen::Index(i)] = r.measurements[i].achieved;
+    const double share = session_.typicalityPercentile(achieved);
+    const bool unusual = share >= 99.0;
+    shapeNote_->setText(unusual ? tr("Body: beyond P99") : tr("Body: P%1").arg(int(std::floor(share))));
+    shapeNote_->setStyleSheet(unusual ? "color: rgb(200,90,0); font-weight: bold;" : "");
+    shapeNote_->setToolTip(
+        tr("How unusual this body is: %1 % of the %2 training bodies are closer to the average "
+           "body, measuring by all %3 measurements together (their Mahalanobis distance). "
+           "P50 is a typical body.%4")
+            .arg(share, 0, 'f', 0)
+            .arg(session_.model().trainingMeasurements.rows())
+            .arg(session_.count())
+            .arg(unusual ? tr(" Beyond P99 the body is unlike every training body and may "
+                              "look unrealistic.")
+                         : QString()));
     // A permanent status-bar widget keeps the width of its first text unless told otherwise.
     shapeNote_->setMinimumWidth(shapeNote_->sizeHint().width());
   }
@@ -396,10 +469,59 @@ void MainWindow::start(const StartupOptions& options) {
     enableRecovery(options.recoveryFolder.isEmpty() ? RecoveryFile::defaultFolder()
                                                     : options.recoveryFolder);
   automation_->start(options);
-  openModelSource(options.modelSource());
+  ModelSource source = options.modelSource();
+  if (interactive_ && options.model.isEmpty() && options.set.isEmpty() && !options.sex) {
+    if (const auto remembered = rememberedPopulation()) {
+      source = *remembered;
+    } else {
+      // First start: ask once the window is up (the dialog's default is the built-in both).
+      QTimer::singleShot(0, this, &MainWindow::choosePopulation);
+      return;
+    }
+  }
+  openModelSource(source);
+}
+
+void MainWindow::choosePopulation() {
+  const QStringList found = findMakeHumanFolders(makeHumanCandidateFolders(QDir::homePath()));
+  PopulationDialog dialog(found, source_.value_or(ModelSource{}), this);
+  if (dialog.exec() != QDialog::Accepted) {
+    if (!session_.hasModel() && !loader_.busy()) openModelSource(ModelSource{}); // first start
+    return;
+  }
+  const ModelSource chosen = dialog.choice();
+  rememberPopulation(chosen);
+  openModelSource(chosen);
+}
+
+void MainWindow::applyPreset(const Preset& preset) {
+  const synth::SexMix sex = preset.sex == AnsurGroup::Male ? synth::SexMix::Male : synth::SexMix::Female;
+  if (source_ && source_->kind == ModelSource::Kind::BuiltIn && source_->sex != sex) {
+    pendingPreset_ = std::make_unique<Preset>(preset);
+    openModelSource({ModelSource::Kind::BuiltIn, {}, sex});
+    return;
+  }
+  if (!ui::applyPreset(session_, preset)) {
+    reportError(tr("No preset"), tr("This model has no stature measurement."));
+    return;
+  }
+  statusText_->setText(tr("Preset: %1").arg(preset.name()));
+}
+
+ManikinDialog* MainWindow::showManikinDialog() {
+  if (!session_.hasModel()) {
+    reportError(tr("No model"), tr("Open a population before making manikins."));
+    return nullptr;
+  }
+  delete manikins_;
+  manikins_ = new ManikinDialog(session_.loadedModel(), session_.unit(), this);
+  connect(manikins_, &ManikinDialog::done, this, [this](bool, const QString& m) { showStatus(m); });
+  manikins_->show();
+  return manikins_;
 }
 
 void MainWindow::openModelSource(const ModelSource& source) {
+  source_ = source;
   statusText_->setText(tr("Opening %1").arg(source.describe()));
   loader_.load(source);
   if (source.kind == ModelSource::Kind::TrainingSet) addRecent("set", source.path);
@@ -408,7 +530,22 @@ void MainWindow::openModelSource(const ModelSource& source) {
 
 void MainWindow::onModelLoaded(std::shared_ptr<const LoadedModel> model, bool fromCache) {
   progress_->hide();
+  cancelLoad_->hide();
+  session_.setPopulationSex(source_ ? source_->ansurGroup() : AnsurGroup::Mixed);
   session_.setModel(*model);
+  // The population control shows a built-in population's sex, else the source by name.
+  if (populationBox_->count() > 3) populationBox_->removeItem(3);
+  if (source_ && source_->kind == ModelSource::Kind::BuiltIn) {
+    populationBox_->setCurrentIndex(populationBox_->findData(int(source_->sex)));
+  } else {
+    populationBox_->addItem(model->source);
+    populationBox_->setCurrentIndex(3);
+  }
+  if (pendingPreset_) {
+    const Preset preset = *pendingPreset_;
+    pendingPreset_.reset();
+    applyPreset(preset);
+  }
   statusText_->setText(fromCache ? tr("Opened %1 (cached model)").arg(model->source)
                                  : tr("Opened %1").arg(model->source));
   emit modelReady();
@@ -417,6 +554,8 @@ void MainWindow::onModelLoaded(std::shared_ptr<const LoadedModel> model, bool fr
 
 void MainWindow::onModelFailed(const QString& message) {
   progress_->hide();
+  cancelLoad_->hide();
+  pendingPreset_.reset();
   statusText_->setText(tr("No model"));
   reportError(tr("Could not open the training set"), message);
 }

@@ -15,12 +15,14 @@
 #include <QMainWindow>
 
 #include <memory>
+#include <optional>
 
 class QAction;
 class QComboBox;
 class QLabel;
 class QMenu;
 class QProgressBar;
+class QPushButton;
 
 namespace mensura::ui {
 
@@ -32,6 +34,8 @@ class MeasurementPanel;
 class ParametersPanel;
 class SessionRecovery;
 class Viewport;
+class ManikinDialog;
+struct Preset;
 struct StartupOptions;
 
 class MainWindow : public QMainWindow {
@@ -49,9 +53,19 @@ public:
   BodyView& bodyView() { return *body_; }
   DesignFiles& files() { return *files_; }
 
-  // Opens the startup model and lets Automation do what the options ask.
+  // Opens the startup model and lets Automation do what the options ask. An interactive start
+  // without --set or --model opens the remembered population, or asks on the first start.
   void start(const StartupOptions& options);
   void openModelSource(const ModelSource& source);
+  const std::optional<ModelSource>& modelSource() const { return source_; } // the last opened
+
+  // The population dialog (File menu, first start): opens and remembers what is chosen.
+  void choosePopulation();
+  // A 5th/50th/95th percentile woman or man (ui/Presets.h): switches the built-in population
+  // to the preset's sex first when the built-in population of another sex is open.
+  void applyPreset(const Preset& preset);
+  // File > Boundary manikins: the dialog, not modal (null before a model is loaded).
+  ManikinDialog* showManikinDialog();
 
   // No lost work (ui/RecoveryFile.h): start() calls it for interactive starts; automation
   // (screenshots, latency runs) neither offers nor saves.
@@ -99,10 +113,16 @@ private:
   QComboBox* colourBox_ = nullptr;
   QComboBox* unitBox_ = nullptr;
   QAction* overlaysAction_ = nullptr;
+  QAction* autoFrameAction_ = nullptr;
+  QComboBox* populationBox_ = nullptr;
+  QPushButton* cancelLoad_ = nullptr;
   QMenu* recentMenu_ = nullptr;
 
   bool interactive_ = true;
   QString lastError_;
+  std::optional<ModelSource> source_;
+  std::unique_ptr<Preset> pendingPreset_; // applied once its population has loaded
+  ManikinDialog* manikins_ = nullptr;
 };
 
 } // namespace mensura::ui

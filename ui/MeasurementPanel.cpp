@@ -1,8 +1,11 @@
 #include "ui/MeasurementPanel.h"
 
 #include "render/ColorMaps.h"
+#include "ui/DisplayValue.h"
 #include "ui/Icons.h"
+#include "core/io/MeasurementTargetsFile.h"
 
+#include <QAbstractScrollArea>
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -56,6 +59,12 @@ MeasurementRow::MeasurementRow(DesignSession& session, int index, QWidget* paren
   flag_->setToolTip(tr("Beyond 4 SD of the training population: the body may look unrealistic"));
   flag_->setStyleSheet("color: rgb(200,120,0); font-weight: bold;");
   flag_->hide();
+  percentile_ = new QLabel(this);
+  percentile_->setStyleSheet("color: rgb(90,90,90);");
+  percentile_->setObjectName("percentile");
+  QFont small = percentile_->font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  percentile_->setFont(small);
 
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setRange(0, sliderSteps);
@@ -79,6 +88,7 @@ MeasurementRow::MeasurementRow(DesignSession& session, int index, QWidget* paren
 
   layout->addWidget(name_, 0, 0, 1, 2);
   layout->addWidget(flag_, 0, 2);
+  layout->addWidget(percentile_, 2, 0, 1, 6);
   layout->addWidget(badge_, 0, 3, 1, 3);
   layout->addWidget(slider_, 1, 0, 1, 3);
   layout->addWidget(spin_, 1, 3);
@@ -86,6 +96,11 @@ MeasurementRow::MeasurementRow(DesignSession& session, int index, QWidget* paren
   layout->addWidget(reset_, 1, 5);
   layout->setColumnStretch(1, 1);
 
+  // In a scrolling list the wheel scrolls: a slider or spin box takes wheel edits only once it
+  // has the focus from a click or the keyboard, never from the wheel itself (Qt's guidance for
+  // widgets in scroll areas).
+  slider_->setFocusPolicy(Qt::StrongFocus);
+  spin_->setFocusPolicy(Qt::StrongFocus);
   for (QWidget* w : std::initializer_list<QWidget*>{slider_, spin_, pin_, reset_})
     w->installEventFilter(this);
 
@@ -130,13 +145,13 @@ void MeasurementRow::onSlider(int position) {
 
 void MeasurementRow::onSpin(double value) {
   if (updating_) return;
-  const double mm = render::toMillimetres(value, session_.unit());
+  const DisplayScale scale = displayScale(session_.definition(index_), session_.unit());
+  const double stored = value / scale.perStored;
   // A value the spin box shows rounded must not re-pin at the rounded value by itself.
   if (const auto& t = session_.targets()[std::size_t(index_)];
-      t && std::abs(render::fromMillimetres(*t, session_.unit()) - value) <
-               0.5 * std::pow(10.0, -spin_->decimals()))
+      t && std::abs(*t * scale.perStored - value) < 0.5 * std::pow(10.0, -spin_->decimals()))
     return;
-  session_.setTarget(index_, mm);
+  session_.setTarget(index_, stored);
 }
 
 void MeasurementRow::refresh() {
@@ -144,11 +159,13 @@ void MeasurementRow::refresh() {
   const render::LengthUnit unit = session_.unit();
   const auto& target = session_.targets()[std::size_t(index_)];
   const double value = shownValue();
-  spin_->setDecimals(render::displayDecimals(unit));
-  spin_->setSuffix(QString(" ") + render::symbol(unit));
+  const MeasurementDefinition& d = session_.definition(index_);
+  const DisplayScale scale = displayScale(d, unit);
+  spin_->setDecimals(scale.decimals);
+  spin_->setSuffix(" " + scale.symbol);
   spin_->setSingleStep(unit == render::LengthUnit::Millimetre ? 1.0 : 0.1);
-  spin_->setRange(render::fromMillimetres(1.0, unit), render::fromMillimetres(1e5, unit));
-  spin_->setValue(render::fromMillimetres(value, unit));
+  spin_->setRange(1.0 * scale.perStored, 1e5 * scale.perStored);
+  spin_->setValue(value * scale.perStored);
   if (!slider_->isSliderDown()) slider_->setValue(sliderPosition(value));
   pin_->setChecked(target.has_value());
   reset_->setEnabled(target.has_value());
@@ -160,26 +177,61 @@ void MeasurementRow::refresh() {
   const MeasurementRange& r = session_.range(index_);
   flag_->setVisible(target && !r.contains(*target));
 
+  refreshPercentile(value);
   if (const auto& result = session_.result()) {
     const MeasurementOutcome& o = result->result.measurements[std::size_t(index_)];
-    if (target) {
+    if (target && (o.inferred || o.target != *target)) {
+      // The result is of an older target: say so at once rather than show its error.
+      badge_->setText(QString("<span style=\"color:gray;\">%1</span>").arg(tr("predicting\u2026")));
+      badge_->setToolTip(tr("The body for this value is being predicted"));
+    } else if (target) {
       const double error = o.achieved - o.target;
       const render::Rgb c = render::errorColour(error);
       badge_->setText(QString("%1  <span style=\"background:%2; color:white; border-radius:3px;\">"
-                              "&nbsp;%3%4 mm&nbsp;</span>")
-                          .arg(formatLength(o.achieved, unit), cssColour(c), error >= 0 ? "+" : "",
-                               QString::number(error, 'f', 1)));
-      badge_->setToolTip(
-          tr("Achieved %1, error %2 mm").arg(formatLength(o.achieved, unit)).arg(error, 0, 'f', 2));
+                              "&nbsp;%3&nbsp;</span>")
+                          .arg(formatValue(d, o.achieved, unit), cssColour(c),
+                               formatSignedValue(d, error, unit)));
+      badge_->setToolTip(tr("Achieved %1, error %2")
+                             .arg(formatValue(d, o.achieved, unit), formatSignedValue(d, error, unit, 1)));
     } else {
       badge_->setText(
-          QString("<span style=\"color:gray;\">%1</span>").arg(formatLength(o.achieved, unit)));
+          QString("<span style=\"color:gray;\">%1</span>").arg(formatValue(d, o.achieved, unit)));
       badge_->setToolTip(tr("Not a target: the body's measurement"));
     }
   } else {
     badge_->setText(QString());
   }
   updating_ = false;
+}
+
+void MeasurementRow::refreshPercentile(double value) {
+  const MeasurementDefinition& d = session_.definition(index_);
+  const std::string column = ansurColumnOf(d);
+  const AnsurGroup group = session_.populationSex();
+  const auto p = session_.percentile(index_, value);
+  if (!p) {
+    percentile_->clear();
+    percentile_->setToolTip(QString());
+  } else {
+    const double low = *ansurQuantile(group, column, 0), high = *ansurQuantile(group, column, 100);
+    const render::LengthUnit unit = session_.unit();
+    const QString who = group == AnsurGroup::Female ? tr("women")
+                        : group == AnsurGroup::Male ? tr("men")
+                                                    : tr("women and men");
+    // Whole units are enough for the range: it only places the value among people.
+    const DisplayScale scale = displayScale(d, unit);
+    const int decimals = unit == render::LengthUnit::Inch ? 1 : 0;
+    const QString range = QString("%1\u2013%2 %3")
+                              .arg(low * scale.perStored, 0, 'f', decimals)
+                              .arg(high * scale.perStored, 0, 'f', decimals)
+                              .arg(scale.symbol);
+    percentile_->setText(tr("P%1 of ANSUR II %2 \u00b7 %3").arg(std::lround(*p)).arg(who, range));
+    percentile_->setToolTip(
+        tr("%1 of ANSUR II %2 (%3 US Army personnel measured in 2012) are below this value; "
+           "P50 is the median. The range is ANSUR's smallest to largest.")
+            .arg(QString::number(*p, 'f', 0) + " %", who)
+            .arg(ansurPercentileCount(group)));
+  }
 }
 
 void MeasurementRow::setHighlighted(bool on) {
@@ -192,6 +244,17 @@ void MeasurementRow::setHighlighted(bool on) {
 
 bool MeasurementRow::eventFilter(QObject* watched, QEvent* event) {
   if (event->type() == QEvent::FocusIn) emit highlightRequested(index_);
+  if (event->type() == QEvent::Wheel && (watched == slider_ || watched == spin_) &&
+      !static_cast<QWidget*>(watched)->hasFocus()) {
+    // Not for the widget: the list it is in scrolls.
+    for (QWidget* w = parentWidget(); w; w = w->parentWidget())
+      if (auto* list = qobject_cast<QAbstractScrollArea*>(w)) {
+        QCoreApplication::sendEvent(list->viewport(), event);
+        return true;
+      }
+    event->ignore();
+    return true;
+  }
   return QWidget::eventFilter(watched, event);
 }
 
@@ -217,6 +280,7 @@ MeasurementPanel::MeasurementPanel(DesignSession& session, QWidget* parent)
   // The inferred values and badges of every row change with each result.
   connect(&session_, &DesignSession::resultChanged, this, &MeasurementPanel::refreshAll);
   connect(&session_, &DesignSession::unitChanged, this, &MeasurementPanel::refreshAll);
+  connect(&session_, &DesignSession::populationSexChanged, this, &MeasurementPanel::refreshAll);
   rebuild();
 }
 

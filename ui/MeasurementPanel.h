@@ -4,7 +4,10 @@
 // unpinned = the value is inferred from the pinned ones and shown), a reset, and a badge with
 // the achieved value and its error. Slider ranges are the training mean +- 4 SD; the spin box
 // takes values beyond them, which are flagged, never refused. Focusing or hovering a row
-// highlights its measurement in the viewport.
+// highlights its measurement in the viewport. The mouse wheel scrolls the list; it edits a
+// slider or spin box only after a click has given it the focus. Beside the name: the value's
+// percentile among real people of the population's sex (ANSUR II) with ANSUR's minimum and
+// maximum.
 
 #include "ui/DesignSession.h"
 
@@ -31,6 +34,7 @@ public:
   QToolButton* pinButton() const { return pin_; }
   QToolButton* resetButton() const { return reset_; }
   QLabel* badge() const { return badge_; }
+  QLabel* percentileLabel() const { return percentile_; }
 
   // Shows the session's target (or the inferred value) and the latest result.
   void refresh();
@@ -51,6 +55,7 @@ private:
   double sliderValue(int position) const;
   void onSlider(int position);
   void onSpin(double value);
+  void refreshPercentile(double value);
 
   DesignSession& session_;
   int index_;
@@ -61,6 +66,7 @@ private:
   QToolButton* reset_ = nullptr;
   QLabel* badge_ = nullptr;
   QLabel* flag_ = nullptr;
+  QLabel* percentile_ = nullptr;
   bool updating_ = false;
   int dragKey_ = 0;
 };

@@ -4,6 +4,7 @@
 #include "core/io/ModelFile.h"
 #include "core/io/TrainingSetFile.h"
 #include "core/model/Training.h"
+#include "core/population/makehuman/MakeHumanImporter.h"
 #include "ui/BuiltInPopulation.h"
 
 #include <QCryptographicHash>
@@ -17,13 +18,22 @@ namespace mensura::ui {
 QString ModelSource::describe() const {
   switch (kind) {
   case Kind::BuiltIn:
-    return QObject::tr("the built-in population");
+    return QObject::tr("the built-in population (%1)").arg(ui::describe(sex));
+  case Kind::MakeHuman:
+    return QObject::tr("MakeHuman bodies from %1").arg(QDir::toNativeSeparators(path));
   case Kind::TrainingSet:
     return QDir::toNativeSeparators(path);
   case Kind::ModelFile:
     return QDir::toNativeSeparators(path);
   }
   return {};
+}
+
+AnsurGroup ModelSource::ansurGroup() const {
+  if (kind != Kind::BuiltIn) return AnsurGroup::Mixed;
+  return sex == synth::SexMix::Female ? AnsurGroup::Female
+         : sex == synth::SexMix::Male ? AnsurGroup::Male
+                                      : AnsurGroup::Mixed;
 }
 
 ModelLoader::ModelLoader(QObject* parent) : QObject(parent) {
@@ -42,8 +52,9 @@ void ModelLoader::cancel() {
 void ModelLoader::removeStaleBuiltInCaches(const QString& kept) {
   const QFileInfo keep(kept);
   QDir dir = keep.absoluteDir();
-  for (const QFileInfo& f : dir.entryInfoList({QString("builtin-*") + modelFileExtension},
-                                              QDir::Files))
+  // "builtin-<sex>-<key>.mensura-model": the same sex's older keys.
+  const QString prefix = keep.fileName().section('-', 0, 1) + "-";
+  for (const QFileInfo& f : dir.entryInfoList({prefix + "*" + modelFileExtension}, QDir::Files))
     if (f.fileName() != keep.fileName()) QFile::remove(f.absoluteFilePath());
 }
 
@@ -52,8 +63,10 @@ QString ModelLoader::cacheFile(const ModelSource& source) const {
   QCryptographicHash hash(QCryptographicHash::Sha1);
   hash.addData(QByteArray(MENSURA_VERSION));
   if (source.kind == ModelSource::Kind::BuiltIn) {
-    hash.addData(builtInPopulationKey().toUtf8());
+    hash.addData(builtInPopulationKey(source.sex).toUtf8());
   } else {
+    if (source.kind == ModelSource::Kind::MakeHuman)
+      hash.addData(QString("makehuman|subjects=%1|seed=1").arg(makeHumanSubjects).toUtf8());
     // The folder's identity and every file's size and time: any change retrains.
     const QFileInfo dir(source.path);
     hash.addData(dir.canonicalFilePath().toUtf8());
@@ -69,7 +82,10 @@ QString ModelLoader::cacheFile(const ModelSource& source) const {
     entries.sort();
     hash.addData(entries.join('\n').toUtf8());
   }
-  const QString prefix = source.kind == ModelSource::Kind::BuiltIn ? "builtin-" : "set-";
+  const QString prefix = source.kind == ModelSource::Kind::BuiltIn
+                             ? "builtin-" + toSettingsString(source.sex) + "-"
+                         : source.kind == ModelSource::Kind::MakeHuman ? QString("makehuman-")
+                                                                       : QString("set-");
   return QDir(cacheDir_).filePath(prefix + hash.result().toHex().left(16) + modelFileExtension);
 }
 
@@ -106,7 +122,16 @@ void ModelLoader::run(ModelSource source, QString cache, CancellationToken cance
         emit progress(tr("Loading the training bodies"), done, total);
       };
       if (source.kind == ModelSource::Kind::BuiltIn) {
-        set = builtInPopulation(subjects, cancel);
+        set = builtInPopulation(source.sex, subjects, cancel);
+      } else if (source.kind == ModelSource::Kind::MakeHuman) {
+        makehuman::MakeHumanImportOptions options;
+        options.dataDir = source.path.toStdString();
+        options.subjects = makeHumanSubjects;
+        options.progress = [&](int done, int total) {
+          emit progress(tr("Importing MakeHuman bodies"), done, total);
+        };
+        options.cancel = cancel;
+        set = makehuman::importMakeHuman(options);
       } else {
         TrainingSetLoadOptions options;
         options.progress = subjects;

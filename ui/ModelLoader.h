@@ -1,10 +1,12 @@
 #pragma once
-// Loads a model off the GUI thread, with progress: the built-in population (generated, then
-// trained), a training-set folder (loaded, then trained) or a model file. Trained models are
+// Loads a model off the GUI thread, with progress: the built-in population of one sex or both
+// (generated, then trained), a training-set folder (loaded, then trained), MakeHuman bodies
+// imported from a MakeHuman 1.x data folder (then trained) or a model file. Trained models are
 // cached (core/io/ModelFile) under the cache folder, keyed by the source, so a second start is
 // instant. A newer load cancels the running one. Errors come back as one line naming the file
 // and the reason.
 
+#include "core/population/synthetic/SyntheticPopulation.h"
 #include "ui/DesignSession.h"
 
 #include <QObject>
@@ -17,11 +19,18 @@
 namespace mensura::ui {
 
 struct ModelSource {
-  enum class Kind { BuiltIn, TrainingSet, ModelFile };
+  enum class Kind { BuiltIn, TrainingSet, ModelFile, MakeHuman };
   Kind kind = Kind::BuiltIn;
   QString path; // the folder or file; empty for BuiltIn
+  synth::SexMix sex = synth::SexMix::Mixed; // BuiltIn only
   QString describe() const;
+  // The ANSUR II group its sliders' percentiles refer to (Mixed unless a built-in of one sex).
+  AnsurGroup ansurGroup() const;
+  friend bool operator==(const ModelSource&, const ModelSource&) = default;
 };
+
+// MakeHuman imports: this many adults, women and men alternately, seed 1.
+inline constexpr int makeHumanSubjects = 100;
 
 class ModelLoader : public QObject {
   Q_OBJECT
@@ -39,9 +48,10 @@ public:
   // The cache file a source would use (empty when there is no cache or no stable key).
   QString cacheFile(const ModelSource& source) const;
 
-  // Removes the built-in population's other cached models beside `kept` (each version of the
-  // generator or of Mensura has its own key, and each file is ~70 MB). Training-set caches
-  // stay: several sets can be in use. kept: in, the cache file just written.
+  // Removes the built-in population's other cached models of the same sex beside `kept` (each
+  // version of the generator or of Mensura has its own key, and each file is ~70 MB); the other
+  // sexes' and the training sets' caches stay, as several can be in use. kept: in, the cache
+  // file just written.
   static void removeStaleBuiltInCaches(const QString& kept);
 
 signals:

@@ -117,6 +117,29 @@ void Viewport::reframe() {
   update();
 }
 
+void Viewport::setAutoFrame(bool on) {
+  autoFrame_ = on;
+  if (on) keepFramed();
+}
+
+void Viewport::keepFramed() {
+  if (!autoFrame_) return;
+  const double share = framingShare();
+  if (share > 1.0 || (share > 0.0 && share < 0.5)) frameBody();
+}
+
+void Viewport::frameBody() {
+  if (width() <= 0 || height() <= 0 || !isVisible()) {
+    viewPending_ = true;
+    return;
+  }
+  if (cameraIsPreset_)
+    scene_.setView(pendingView_, aspect());
+  else
+    scene_.frame(aspect());
+  update();
+}
+
 void Viewport::paintGL() {
   if (!window_->GetReadyForRendering()) return;
   inPaint_ = true;

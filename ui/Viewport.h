@@ -31,6 +31,15 @@ public:
   // Re-aims the current standard view when the user has not moved the camera since, so that
   // what joined the scene (height rods, the scalar bar) is framed too; else leaves it alone.
   void reframe();
+  // Auto-frame (on by default): keepFramed() re-aims the camera when the body (with its height
+  // rods) no longer fits the view or has shrunk to less than half of it, keeping the camera's
+  // direction. frameBody() does so at once, whatever the setting.
+  void setAutoFrame(bool on);
+  bool autoFrame() const { return autoFrame_; }
+  void keepFramed();
+  void frameBody();
+  // How much of the view the body spans (BodyScene::framingShare at this widget's aspect).
+  double framingShare() const { return scene_.framingShare(aspect()); }
   // Call after changing the scene; schedules a repaint.
   void refresh() { update(); }
   // Frames drawn so far (paintGL calls), for tests and latency measurement.
@@ -74,6 +83,7 @@ private:
   // The camera is a standard view the user has not moved since: it is re-aimed when the
   // widget is resized, so the body stays framed.
   bool cameraIsPreset_ = true;
+  bool autoFrame_ = true;
   QPoint pressPosition_;
   bool dragged_ = false;
   long framesDrawn_ = 0;

@@ -1,6 +1,7 @@
 // mensura: the designer. Options for automation (screenshots, latency runs) are handled by
 // ui/Automation; this file only parses the command line.
 #include "ui/Automation.h"
+#include "ui/BuiltInPopulation.h"
 #include "ui/MainWindow.h"
 #include "ui/SurfaceFormat.h"
 
@@ -44,11 +45,14 @@ int main(int argc, char** argv) {
   const QCommandLineOption size("size", "Window size in pixels (default: the last one used).",
                                 "WxH");
   const QCommandLineOption noCache("no-cache", "Train again instead of using the cached model.");
+  const QCommandLineOption sex(
+      "sex", "The built-in population: female, male or mixed (default: the last one chosen).",
+      "SEX");
   const QCommandLineOption latency(
       "measure-latency",
       "Move sliders N times, print the slider-to-frame latencies (JSON, medians) and exit.", "N");
   parser.addOptions({help, version, set, model, design, reference, screenshot, windowShot, quit,
-                     colours, overlays, view, unit, size, noCache, latency});
+                     colours, overlays, view, unit, size, noCache, sex, latency});
   if (!parser.parse(arguments)) {
     std::fprintf(stderr, "mensura: %s\n%s", qPrintable(parser.errorText()),
                  qPrintable(parser.helpText()));
@@ -100,6 +104,10 @@ int main(int argc, char** argv) {
     if (wh.size() == 2) windowSize = QSize(wh[0].toInt(&okW), wh[1].toInt(&okH));
     if (!okW || !okH || windowSize.width() < 320 || windowSize.height() < 240)
       return fail("--size must be WIDTHxHEIGHT, at least 320x240");
+  }
+  if (parser.isSet(sex)) {
+    options.sex = ui::sexMixFromString(parser.value(sex));
+    if (!options.sex) return fail("--sex must be female, male or mixed");
   }
   if (parser.isSet(latency)) {
     bool ok = false;

@@ -9,3 +9,5 @@ mensura_add_test(ModelLoaderTest SOURCES ModelLoaderTest.cpp LIBRARIES mensura_u
 mensura_add_test(BodyViewTest SOURCES BodyViewTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
 mensura_add_test(DesignFilesTest SOURCES DesignFilesTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
 mensura_add_test(AutomationTest SOURCES AutomationTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI TIMEOUT 300)
+mensura_add_test(PopulationChoiceTest SOURCES PopulationChoiceTest.cpp LIBRARIES mensura_ui GUI)
+mensura_add_test(DisplayValueTest SOURCES DisplayValueTest.cpp LIBRARIES mensura_ui)

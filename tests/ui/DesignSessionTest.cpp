@@ -15,6 +15,22 @@ const LoadedModel& loaded() {
   static const LoadedModel m = prepareModel(test::testModel(), "test population");
   return m;
 }
+
+// The test population with a left/right pair: the side line on either side of the body.
+const LoadedModel& sided() {
+  static const LoadedModel m = [] {
+    TrainingSet set = test::testPopulation();
+    for (const auto& [name, j] : {std::pair{"side_length_left", 0}, std::pair{"side_length_right", 12}}) {
+      MeasurementDefinition d;
+      d.name = name;
+      d.label = name;
+      d.shape = GeodesicDefinition{test::ringVertex(2, j), test::ringVertex(15, j)};
+      set.measurementSet.measurements.push_back(d);
+    }
+    return prepareModel(std::make_shared<const Model>(trainModel(set)), "sided");
+  }();
+  return m;
+}
 } // namespace
 
 class DesignSessionTest : public QObject {
@@ -33,6 +49,66 @@ private slots:
     waitForFinal();
   }
   void cleanup() { session_.reset(); }
+
+  // The symmetry link: one side sets both in one step; off, the sides part; a design keeps them.
+  void leftAndRightMoveTogetherWhileLinked() {
+    session_->setModel(sided());
+    const MeasurementSet& set = session_->model().measurementSet;
+    const int left = set.indexOf("side_length_left"), right = set.indexOf("side_length_right");
+    QCOMPARE(session_->otherSide(left), right);
+    QCOMPARE(session_->otherSide(right), left);
+    QCOMPARE(session_->otherSide(stature_), -1);
+    QVERIFY(session_->symmetric()); // on by default
+    session_->setTarget(left, 1300.0);
+    QCOMPARE(session_->targets()[std::size_t(right)], std::optional<double>(1300.0));
+    QCOMPARE(session_->undoStack()->count(), 1);
+    QVERIFY(session_->undoStack()->undoText().contains("both sides"));
+    // A drag on one side merges into one step for both.
+    session_->setTarget(right, 1310.0, 7);
+    session_->setTarget(right, 1320.0, 7);
+    QCOMPARE(session_->undoStack()->count(), 2);
+    QCOMPARE(session_->targets()[std::size_t(left)], std::optional<double>(1320.0));
+    session_->undoStack()->undo();
+    QCOMPARE(session_->targets()[std::size_t(left)], std::optional<double>(1300.0));
+    QCOMPARE(session_->targets()[std::size_t(right)], std::optional<double>(1300.0));
+    session_->setSymmetric(false);
+    session_->setTarget(left, 1250.0);
+    QCOMPARE(session_->targets()[std::size_t(right)], std::optional<double>(1300.0)); // apart
+    // An asymmetric design opens as saved, link or not.
+    session_->setSymmetric(true);
+    const Design d = session_->design();
+    session_->resetAll();
+    session_->applyDesign(d);
+    QCOMPARE(session_->targets()[std::size_t(left)], std::optional<double>(1250.0));
+    QCOMPARE(session_->targets()[std::size_t(right)], std::optional<double>(1300.0));
+    waitForFinal();
+  }
+
+  void percentilesFollowThePopulationsSex() {
+    QVERIFY(!session_->percentile(session_->model().measurementSet.indexOf("chest_breadth"), 300).has_value());
+    session_->setPopulationSex(AnsurGroup::Female);
+    const double women = *session_->percentile(stature_, 1700.0);
+    session_->setPopulationSex(AnsurGroup::Male);
+    const double men = *session_->percentile(stature_, 1700.0);
+    QVERIFY2(women > 80 && men < 30, qPrintable(QString("%1 %2").arg(women).arg(men)));
+  }
+
+  // The body readout: the mean body is P0, a training subject ranks among the others, and a
+  // body far out is beyond them all.
+  void typicalityIsAPercentileOfTheTrainingSet() {
+    const Model& m = session_->model();
+    QCOMPARE(session_->typicalityPercentile(m.measurementStatistics.mean), 0.0);
+    std::vector<double> ranks;
+    for (Eigen::Index s = 0; s < m.trainingMeasurements.rows(); ++s)
+      ranks.push_back(session_->typicalityPercentile(m.trainingMeasurements.row(s).transpose()));
+    std::sort(ranks.begin(), ranks.end());
+    // Each subject is closer than itself to none: ranks 0, 1/n, 2/n, ... (up to ties).
+    QCOMPARE(ranks.front(), 0.0);
+    QVERIFY(std::abs(ranks.back() - 100.0 * (double(ranks.size()) - 1) / double(ranks.size())) < 1e-9);
+    Eigen::VectorXd far = m.measurementStatistics.mean;
+    far[waist_] += 10 * std::sqrt(m.measurementStatistics.covariance(waist_, waist_));
+    QCOMPARE(session_->typicalityPercentile(far), 100.0);
+  }
 
   void rangesAreFourSdAroundTheMean() {
     const MeasurementRange& r = session_->range(waist_);

@@ -9,12 +9,21 @@
 #include "ui/BodyView.h"
 #include "ui/DesignFiles.h"
 #include "ui/ErrorTable.h"
+#include "ui/ManikinDialog.h"
+#include "ui/Presets.h"
 #include "ui/MeasurementPanel.h"
 #include "ui/RecoveryFile.h"
 #include "ui/SurfaceFormat.h"
 #include "ui/Viewport.h"
 
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <QAction>
 #include <QDoubleSpinBox>
+#include <QScrollBar>
+#include <QTableWidget>
+#include <QWheelEvent>
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
@@ -127,8 +136,8 @@ private slots:
     waitForFinal();
     QVERIFY2(std::abs(measured(waist_) - *target) < 1.0,
              qPrintable(QString("measured %1, target %2").arg(measured(waist_)).arg(*target)));
-    // The badge and the table report the same.
-    QVERIFY(row(waist_)->badge()->text().contains("mm"));
+    // The badge and the table report the same, in the display unit.
+    QVERIFY(row(waist_)->badge()->text().contains(render::symbol(session().unit())));
     QCOMPARE(window_->errorTable()->rowCount(), session().count());
   }
 
@@ -374,6 +383,187 @@ private slots:
     second.close();
     QVERIFY(!QFile::exists(leftPath));
     QTRY_VERIFY_WITH_TIMEOUT(second.session().worker().idle(), 20000);
+  }
+
+  // The wheel over a slider or spin box that has no focus scrolls the list and edits nothing.
+  void wheelOverARowScrollsTheListAndChangesNothing() {
+    window_->resize(900, 360); // a list taller than its dock
+    QCoreApplication::processEvents();
+    MeasurementPanel* panel = window_->measurementPanel();
+    QScrollBar* bar = panel->verticalScrollBar();
+    QTRY_VERIFY(bar->maximum() > 0);
+    bar->setValue(0);
+    window_->viewport()->setFocus();
+    const Targets before = session().targets();
+    QWidget* widgets[] = {row(stature_)->slider(), row(stature_)->spinBox()};
+    for (QWidget* w : widgets) {
+      QVERIFY(!w->hasFocus());
+      const int scrolled = bar->value();
+      const QPoint centre = w->rect().center();
+      QWheelEvent wheel(centre, w->mapToGlobal(centre), QPoint(), QPoint(0, -120), Qt::NoButton,
+                        Qt::NoModifier, Qt::NoScrollPhase, false);
+      QApplication::sendEvent(w, &wheel);
+      QCOMPARE(session().targets(), before); // nothing pinned, nothing moved
+      QVERIFY2(bar->value() > scrolled, qPrintable(QString("%1 -> %2").arg(scrolled).arg(bar->value())));
+      bar->setValue(0);
+    }
+    // Once clicked (focused), the slider takes the wheel.
+    QSlider* slider = row(stature_)->slider();
+    QApplication::setActiveWindow(window_.get()); // no window manager under xvfb
+    slider->setFocus();
+    QTRY_VERIFY(slider->hasFocus());
+    QWheelEvent wheel(slider->rect().center(), slider->mapToGlobal(slider->rect().center()), QPoint(),
+                      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(slider, &wheel);
+    QVERIFY(session().targets()[std::size_t(stature_)].has_value());
+    window_->resize(1200, 800);
+    waitForFinal();
+  }
+
+  void redoByBothShortcutsAndCtrlPIsNotTheScreenshot() {
+    QAction* redo = nullptr;
+    for (QAction* a : window_->findChildren<QAction*>()) {
+      QVERIFY2(!a->shortcuts().contains(QKeySequence("Ctrl+P")), qPrintable(a->text()));
+      if (a->text().contains("Redo")) redo = a;
+    }
+    QVERIFY(redo);
+    QVERIFY(redo->shortcuts().contains(QKeySequence("Ctrl+Shift+Z")));
+    QVERIFY(redo->shortcuts().contains(QKeySequence("Ctrl+Y")));
+    QApplication::setActiveWindow(window_.get());
+    window_->viewport()->setFocus();
+    for (const QKeyCombination key : {QKeyCombination(Qt::ControlModifier, Qt::Key_Y),
+                                      QKeyCombination(Qt::ControlModifier | Qt::ShiftModifier, Qt::Key_Z)}) {
+      session().setTarget(waist_, 870.0);
+      session().undoStack()->undo();
+      QVERIFY(!session().targets()[std::size_t(waist_)]);
+      QTest::keyClick(window_.get(), key.key(), key.keyboardModifiers());
+      QCOMPARE(session().targets()[std::size_t(waist_)], std::optional<double>(870.0));
+    }
+    waitForFinal();
+  }
+
+  // Auto-frame: a body larger than the view's framing is framed again; off, it is left cut.
+  void autoFrameKeepsATallBodyInView() {
+    Viewport* view = window_->viewport();
+    const double tall = session().range(stature_).high;
+    const int hip = session().model().measurementSet.indexOf("hip_circumference");
+    const auto grow = [&] { // taller and wider: whichever side binds the framing is outgrown
+      session().setTarget(stature_, tall);
+      session().setTarget(waist_, session().range(waist_).high);
+      session().setTarget(hip, session().range(hip).high);
+    };
+    view->setAutoFrame(false);
+    view->resetView();
+    waitForFinal();
+    QVERIFY(view->framingShare() <= 1.0);
+    const double before = view->framingShare();
+    grow();
+    waitForFinal();
+    qInfo("framing share %.3f before, %.3f after", before, view->framingShare());
+    QVERIFY2(view->framingShare() > 1.0, qPrintable(QString::number(view->framingShare())));
+    view->setAutoFrame(true);
+    QVERIFY(view->framingShare() <= 1.0 && view->framingShare() > 0.5);
+    session().resetAll();
+    waitForFinal();
+    grow();
+    waitForFinal();
+    QVERIFY2(view->framingShare() <= 1.0 && view->framingShare() > 0.5,
+             qPrintable(QString::number(view->framingShare())));
+    // A screenshot frames the body whatever the camera did.
+    view->setAutoFrame(false);
+    view->scene().renderer()->GetActiveCamera()->Dolly(3.0); // three times closer
+    QVERIFY(view->framingShare() > 1.0);
+    QVERIFY(window_->files().saveScreenshot(dir_.filePath("framed.png")));
+    QVERIFY(view->framingShare() <= 1.0);
+    view->setAutoFrame(true);
+  }
+
+  // The table: full names, the error in the display unit, never "-0.0", a click goes to the row.
+  void theErrorTableReadsAsItShould() {
+    session().setUnit(render::LengthUnit::Centimetre);
+    session().setTarget(waist_, 880.0);
+    waitForFinal();
+    ErrorTable* table = window_->errorTable();
+    QVERIFY(table->horizontalHeaderItem(ErrorTable::ErrorMm)->text().contains("cm"));
+    for (int r = 0; r < table->rowCount(); ++r) {
+      const QString name = table->item(r, ErrorTable::Name)->text();
+      QCOMPARE(table->columnWidth(ErrorTable::Name) >= table->fontMetrics().horizontalAdvance(name), true);
+      for (const int c : {int(ErrorTable::ErrorMm), int(ErrorTable::ErrorPercent)}) {
+        const QString text = table->item(r, c)->text();
+        QVERIFY2(!QRegularExpression("^[-\\x{2212}]0[.,]0*$").match(text).hasMatch(), qPrintable(text));
+      }
+    }
+    const int r = table->rowOf(stature_);
+    table->scrollToItem(table->item(r, 0));
+    const QRect cell = table->visualItemRect(table->item(r, ErrorTable::Target));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    QTRY_COMPARE(window_->focusWidget(), static_cast<QWidget*>(row(stature_)->spinBox()));
+    session().setUnit(render::LengthUnit::Millimetre);
+  }
+
+  // After Enter in a spin box the badge says at once that the new value is being predicted.
+  void theBadgeNeverShowsAStaleError() {
+    session().setTarget(waist_, 880.0);
+    waitForFinal();
+    QVERIFY(!row(waist_)->badge()->text().contains("predicting"));
+    row(waist_)->spinBox()->setValue(render::fromMillimetres(900.0, session().unit())); // Enter
+    QVERIFY2(row(waist_)->badge()->text().contains("predicting"), qPrintable(row(waist_)->badge()->text()));
+    waitForFinal();
+    QVERIFY(!row(waist_)->badge()->text().contains("predicting"));
+  }
+
+  // Percentiles are of the population's sex in ANSUR II: at the women's mean stature, P50.
+  void aSliderShowsItsAnsurPercentile() {
+    session().setPopulationSex(AnsurGroup::Female);
+    session().setTarget(stature_, 1628.5); // ANSUR II women's mean stature
+    const QString text = row(stature_)->percentileLabel()->text();
+    const int p = QRegularExpression("P(\\d+)").match(text).captured(1).toInt();
+    QVERIFY2(std::abs(p - 50) <= 2, qPrintable(text));
+    QVERIFY(text.contains(QString::fromUtf8("\u2013"))); // with ANSUR's minimum and maximum
+    session().setPopulationSex(AnsurGroup::Male);
+    const int male = QRegularExpression("P(\\d+)").match(row(stature_)->percentileLabel()->text())
+                         .captured(1).toInt();
+    QVERIFY2(male < 10, qPrintable(row(stature_)->percentileLabel()->text())); // short for a man
+    session().setPopulationSex(AnsurGroup::Mixed);
+    waitForFinal();
+  }
+
+  // A preset sets the stature of that percentile person (one step) and infers the rest.
+  void presetsSetThePercentileStature() {
+    for (const Preset& p : standardPresets()) {
+      window_->applyPreset(p);
+      QCOMPARE(session().targets()[std::size_t(stature_)], std::optional<double>(p.statureMm()));
+      for (int i = 0; i < session().count(); ++i)
+        if (i != stature_) QVERIFY(!session().targets()[std::size_t(i)]);
+    }
+    QVERIFY(session().undoStack()->undoText().contains("95th percentile man"));
+    QVERIFY(std::abs(standardPresets()[5].statureMm() - 1870) < 15); // ANSUR II men's P95
+    QVERIFY(std::abs(standardPresets()[0].statureMm() - 1526) < 15); // women's P5
+    waitForFinal();
+    QVERIFY(std::abs(measured(stature_) - standardPresets()[5].statureMm()) < 1.0);
+  }
+
+  // The manikin dialog predicts and writes a family of known size.
+  void aManikinFamilyIsPredictedAndWritten() {
+    ManikinDialog* dialog = window_->showManikinDialog();
+    QVERIFY(dialog);
+    const ManikinRequest request = dialog->request(); // of the test model: stature and waist
+    QCOMPARE(int(request.keys.size()), 2);
+    QTemporaryDir out;
+    dialog->setFolder(out.path());
+    dialog->setCoverage(0.95);
+    QSignalSpy done(dialog, &ManikinDialog::done);
+    dialog->start();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 30000);
+    QVERIFY2(done.at(0).at(0).toBool(), qPrintable(done.at(0).at(1).toString()));
+    QCOMPARE(dialog->table()->rowCount(), 4); // 2 keys: 4 axis ends
+    QCOMPARE(dialog->writtenFiles().size(), 5);
+    for (const QString& f : dialog->writtenFiles()) QVERIFY2(QFile::exists(f), qPrintable(f));
+    dialog->setLayout(ManikinLayout::Corners);
+    dialog->start();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 30000);
+    QCOMPARE(dialog->table()->rowCount(), 4); // 2^2 corners
+    dialog->close();
   }
 
   void aGoodTrainingSetOpensWithProgressAndIsCached() {

@@ -1,0 +1,30 @@
+#pragma once
+// How the designer shows a measurement's value: a length (stored in mm) in the chosen length
+// unit, with the decimals worth showing. Signed values (errors) never show "-0.0": what rounds
+// to zero is shown as 0. (Per measurement, so that a body weight can be shown in kg or lb.)
+
+#include "core/measure/MeasurementDefinition.h"
+#include "render/Unit.h"
+
+#include <QString>
+
+namespace mensura::ui {
+
+struct DisplayScale {
+  double perStored = 1.0; // display units per stored unit (mm)
+  QString symbol;         // "mm", "cm", "in"
+  int decimals = 1;
+};
+
+DisplayScale displayScale(const MeasurementDefinition& measurement, render::LengthUnit unit);
+
+// "98.0 cm" (withUnit false: "98.0").
+QString formatValue(const MeasurementDefinition& measurement, double stored,
+                    render::LengthUnit unit, bool withUnit = true);
+// An error or difference: "+1.2 cm", "-0.3 cm", "0.0 cm"; extraDecimals beyond the scale's.
+QString formatSignedValue(const MeasurementDefinition& measurement, double stored,
+                          render::LengthUnit unit, int extraDecimals = 0, bool withUnit = true);
+// A number with a sign and `decimals` decimals, "0" for what rounds to zero.
+QString formatSigned(double value, int decimals);
+
+} // namespace mensura::ui
