@@ -3,7 +3,7 @@
 // needs a reference of the model's topology, and the highlight.
 #include "ui/BodyView.h"
 
-#include "TestPopulation.h"
+#include "LoadedTestModel.h"
 #include "core/io/MeshFile.h"
 #include "core/mesh/AnalyticShapes.h"
 #include "ui/SurfaceFormat.h"
@@ -18,8 +18,7 @@ using namespace mensura::ui;
 
 namespace {
 const LoadedModel& loaded() {
-  static const LoadedModel m = prepareModel(test::testModel(), "test population");
-  return m;
+  return test::loadedTestModel();
 }
 } // namespace
 

@@ -4,7 +4,7 @@
 // trip and name their file; screenshots are PNGs of the view.
 #include "ui/DesignFiles.h"
 
-#include "TestPopulation.h"
+#include "LoadedTestModel.h"
 #include "core/io/CsvTable.h"
 #include "core/io/MeasurementTargetsFile.h"
 #include "ui/BodyView.h"
@@ -22,8 +22,7 @@ using namespace mensura::ui;
 
 namespace {
 const LoadedModel& loaded() {
-  static const LoadedModel m = prepareModel(test::testModel(), "test population");
-  return m;
+  return test::loadedTestModel();
 }
 
 void writeText(const QString& path, const QByteArray& text) {

@@ -2,7 +2,7 @@
 // one step, designs applied by name, and predictions that meet the targets.
 #include "ui/DesignSession.h"
 
-#include "TestPopulation.h"
+#include "LoadedTestModel.h"
 
 #include <QSignalSpy>
 #include <QtTest>
@@ -12,8 +12,7 @@ using namespace mensura::ui;
 
 namespace {
 const LoadedModel& loaded() {
-  static const LoadedModel m = prepareModel(test::testModel(), "test population");
-  return m;
+  return test::loadedTestModel();
 }
 
 // The test population with a left/right pair: the side line on either side of the body.

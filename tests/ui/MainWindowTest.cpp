@@ -3,7 +3,7 @@
 // colour map, a bad training set is a dialog, and undo/redo restore values.
 #include "ui/MainWindow.h"
 
-#include "TestPopulation.h"
+#include "LoadedTestModel.h"
 #include "core/io/MeshFile.h"
 #include "core/io/TrainingSetFile.h"
 #include "ui/BodyView.h"
@@ -41,8 +41,7 @@ using namespace mensura::ui;
 
 namespace {
 const LoadedModel& loaded() {
-  static const LoadedModel m = prepareModel(test::testModel(), "test population");
-  return m;
+  return test::loadedTestModel();
 }
 
 // Pixels that are clearly red or clearly blue (the diverging map's ends).
