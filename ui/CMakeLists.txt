@@ -1,17 +1,24 @@
 # mensura_ui: Qt6 widgets, the VTK viewport (a QOpenGLWidget hosting
 # vtkGenericOpenGLRenderWindow) and the prediction worker.
 add_library(mensura_ui STATIC
+  Automation.cpp
+  BodyView.cpp
   BuiltInPopulation.cpp
   Design.cpp
+  DesignFiles.cpp
   DesignSession.cpp
+  DisplayValue.cpp
   ErrorTable.cpp
   Icons.cpp
   LatencyProbe.cpp
+  ManikinDialog.cpp
   MainWindow.cpp
   MeasurementPanel.cpp
   ModelLoader.cpp
   ParametersPanel.cpp
+  PopulationChoice.cpp
   PredictionWorker.cpp
+  Presets.cpp
   RecoveryFile.cpp
   Report.cpp
   SurfaceFormat.cpp

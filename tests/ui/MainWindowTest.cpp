@@ -3,16 +3,27 @@
 // colour map, a bad training set is a dialog, and undo/redo restore values.
 #include "ui/MainWindow.h"
 
-#include "TestPopulation.h"
+#include "LoadedTestModel.h"
 #include "core/io/MeshFile.h"
 #include "core/io/TrainingSetFile.h"
+#include "ui/BodyView.h"
+#include "ui/DesignFiles.h"
 #include "ui/ErrorTable.h"
+#include "ui/ManikinDialog.h"
+#include "ui/Presets.h"
 #include "ui/MeasurementPanel.h"
 #include "ui/RecoveryFile.h"
 #include "ui/SurfaceFormat.h"
 #include "ui/Viewport.h"
 
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <QAction>
 #include <QDoubleSpinBox>
+#include <QScrollBar>
+#include <QTableWidget>
+#include <QWheelEvent>
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
@@ -30,8 +41,7 @@ using namespace mensura::ui;
 
 namespace {
 const LoadedModel& loaded() {
-  static const LoadedModel m = prepareModel(test::testModel(), "test population");
-  return m;
+  return test::loadedTestModel();
 }
 
 // Pixels that are clearly red or clearly blue (the diverging map's ends).
@@ -109,7 +119,7 @@ private slots:
   void init() {
     session().resetAll();
     session().undoStack()->clear();
-    window_->setColourMap(ColourMap::None);
+    window_->bodyView().setColourMap(ColourMap::None);
     waitForFinal();
   }
   void cleanupTestCase() { window_.reset(); }
@@ -125,8 +135,8 @@ private slots:
     waitForFinal();
     QVERIFY2(std::abs(measured(waist_) - *target) < 1.0,
              qPrintable(QString("measured %1, target %2").arg(measured(waist_)).arg(*target)));
-    // The badge and the table report the same.
-    QVERIFY(row(waist_)->badge()->text().contains("mm"));
+    // The badge and the table report the same, in the display unit.
+    QVERIFY(row(waist_)->badge()->text().contains(render::symbol(session().unit())));
     QCOMPARE(window_->errorTable()->rowCount(), session().count());
   }
 
@@ -205,15 +215,15 @@ private slots:
     waitForFinal();
     for (const QString name : {"body.ply", "body.obj"}) {
       const QString path = dir_.filePath(name);
-      QVERIFY(window_->exportBody(path, false));
+      QVERIFY(window_->files().exportBody(path, false));
       const TriangleMesh back = readMesh(path.toStdString());
       QCOMPARE(back.vertexCount(), session().model().vertexCount());
       QCOMPARE(back.faces, session().model().faces);
       QVERIFY((back.vertices - session().result()->result.vertices).cwiseAbs().maxCoeff() < 1e-3);
     }
-    window_->setColourMap(ColourMap::DistanceToMean);
+    window_->bodyView().setColourMap(ColourMap::DistanceToMean);
     const QString coloured = dir_.filePath("coloured.ply");
-    QVERIFY(window_->exportBody(coloured, true));
+    QVERIFY(window_->files().exportBody(coloured, true));
     const MeshContents contents = readMeshContents(coloured.toStdString());
     QCOMPARE(int(contents.colors.rows()), session().model().vertexCount());
     QVERIFY(contents.colors.cast<int>().colwise().maxCoeff().maxCoeff() > 0);
@@ -223,8 +233,8 @@ private slots:
     session().setTarget(waist_, 850.0);
     waitForFinal();
     const QString csv = dir_.filePath("report.csv"), json = dir_.filePath("report.json");
-    QVERIFY(window_->exportReport(csv));
-    QVERIFY(window_->exportReport(json));
+    QVERIFY(window_->files().exportReport(csv));
+    QVERIFY(window_->files().exportReport(json));
     QFile f(csv);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QStringList lines = QString(f.readAll()).split('\n', Qt::SkipEmptyParts);
@@ -237,9 +247,9 @@ private slots:
     session().setTarget(waist_, 830.0);
     session().setTarget(stature_, 1750.0);
     const QString path = dir_.filePath("d.mensura-design.json");
-    QVERIFY(window_->saveDesign(path));
+    QVERIFY(window_->files().saveDesign(path));
     session().resetAll();
-    QVERIFY(window_->openDesign(path));
+    QVERIFY(window_->files().openDesign(path));
     QCOMPARE(session().targets()[std::size_t(waist_)], std::optional<double>(830.0));
     QCOMPARE(session().targets()[std::size_t(stature_)], std::optional<double>(1750.0));
     waitForFinal();
@@ -249,24 +259,24 @@ private slots:
     const QString path = dir_.filePath("people.csv");
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("subjectid,stature,waist_circumference\n1,1700,800\n2,1820,910\n");
+    f.write("subjectid,stature,waistcircumference\n1,1700,800\n2,1820,910\n");
     f.close();
-    QVERIFY(window_->importMeasurements(path, 1));
+    QVERIFY(window_->files().importMeasurements(path, 1));
     QCOMPARE(session().targets()[std::size_t(stature_)], std::optional<double>(1820.0));
     QCOMPARE(session().targets()[std::size_t(waist_)], std::optional<double>(910.0));
     session().undoStack()->undo(); // one step
     QVERIFY(!session().targets()[std::size_t(stature_)]);
     window_->setInteractive(false); // a missing row is an error, reported (not a crash)
-    QVERIFY(!window_->importMeasurements(path, 7));
+    QVERIFY(!window_->files().importMeasurements(path, 7));
     QVERIFY(window_->lastError().contains("people.csv"));
     window_->setInteractive(true);
   }
 
   void screenshotShowsTheBodyAndTheMap() {
-    window_->setOverlaysVisible(false); // their blue would count as the map's
+    window_->bodyView().setOverlaysVisible(false); // their blue would count as the map's
     QTest::qWait(100);
     const QString plain = dir_.filePath("plain.png");
-    QVERIFY(window_->saveScreenshot(plain));
+    QVERIFY(window_->files().saveScreenshot(plain));
     const QImage a(plain);
     QVERIFY(!a.isNull());
     QCOMPARE(a.size(), window_->viewport()->size() * window_->viewport()->devicePixelRatio());
@@ -275,20 +285,20 @@ private slots:
 
     session().setTarget(waist_, session().range(waist_).mean + 3 * session().range(waist_).sd);
     waitForFinal();
-    window_->setColourMap(ColourMap::DistanceToMean);
+    window_->bodyView().setColourMap(ColourMap::DistanceToMean);
     QTest::qWait(100);
     const QString mapped = dir_.filePath("mapped.png");
-    QVERIFY(window_->saveScreenshot(mapped));
+    QVERIFY(window_->files().saveScreenshot(mapped));
     const auto [red, blue] = redAndBlue(QImage(mapped));
     // A wider waist than the mean body's: red on the body (outside), and the scale's blue end.
     QVERIFY2(red > red0 + 500, qPrintable(QString("red %1 (before %2)").arg(red).arg(red0)));
     QVERIFY2(blue > blue0 + 100, qPrintable(QString("blue %1 (before %2)").arg(blue).arg(blue0)));
-    window_->setOverlaysVisible(true);
+    window_->bodyView().setOverlaysVisible(true);
   }
 
   void pinnedReferenceIsZeroDistance() {
-    window_->pinReference();
-    QCOMPARE(window_->colourMap(), ColourMap::DistanceToReference);
+    window_->bodyView().pinReference();
+    QCOMPARE(window_->bodyView().colourMap(), ColourMap::DistanceToReference);
     const std::vector<render::Rgb> colours = window_->viewport()->scene().vertexColours();
     // The body against itself: every vertex the map's centre colour.
     for (const render::Rgb& c : colours) QCOMPARE(c, render::divergingColour(0.0, 1.0));
@@ -356,7 +366,7 @@ private slots:
     second.enableRecovery(folder.path());
     answer.stop();
     QVERIFY(offered);
-    QCOMPARE(second.recoveryFile()->path(), leftPath); // the dead session's slot
+    QCOMPARE(second.recovery()->file().path(), leftPath); // the dead session's slot
     QCOMPARE(second.session().targets()[std::size_t(stature_)], std::optional<double>(1800.0));
     QCOMPARE(second.session().targets()[std::size_t(waist_)], std::optional<double>(880.0));
     QVERIFY(second.windowTitle().contains("lost.mensura-design.json"));
@@ -372,6 +382,187 @@ private slots:
     second.close();
     QVERIFY(!QFile::exists(leftPath));
     QTRY_VERIFY_WITH_TIMEOUT(second.session().worker().idle(), 20000);
+  }
+
+  // The wheel over a slider or spin box that has no focus scrolls the list and edits nothing.
+  void wheelOverARowScrollsTheListAndChangesNothing() {
+    window_->resize(900, 360); // a list taller than its dock
+    QCoreApplication::processEvents();
+    MeasurementPanel* panel = window_->measurementPanel();
+    QScrollBar* bar = panel->verticalScrollBar();
+    QTRY_VERIFY(bar->maximum() > 0);
+    bar->setValue(0);
+    window_->viewport()->setFocus();
+    const Targets before = session().targets();
+    QWidget* widgets[] = {row(stature_)->slider(), row(stature_)->spinBox()};
+    for (QWidget* w : widgets) {
+      QVERIFY(!w->hasFocus());
+      const int scrolled = bar->value();
+      const QPoint centre = w->rect().center();
+      QWheelEvent wheel(centre, w->mapToGlobal(centre), QPoint(), QPoint(0, -120), Qt::NoButton,
+                        Qt::NoModifier, Qt::NoScrollPhase, false);
+      QApplication::sendEvent(w, &wheel);
+      QCOMPARE(session().targets(), before); // nothing pinned, nothing moved
+      QVERIFY2(bar->value() > scrolled, qPrintable(QString("%1 -> %2").arg(scrolled).arg(bar->value())));
+      bar->setValue(0);
+    }
+    // Once clicked (focused), the slider takes the wheel.
+    QSlider* slider = row(stature_)->slider();
+    QApplication::setActiveWindow(window_.get()); // no window manager under xvfb
+    slider->setFocus();
+    QTRY_VERIFY(slider->hasFocus());
+    QWheelEvent wheel(slider->rect().center(), slider->mapToGlobal(slider->rect().center()), QPoint(),
+                      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(slider, &wheel);
+    QVERIFY(session().targets()[std::size_t(stature_)].has_value());
+    window_->resize(1200, 800);
+    waitForFinal();
+  }
+
+  void redoByBothShortcutsAndCtrlPIsNotTheScreenshot() {
+    QAction* redo = nullptr;
+    for (QAction* a : window_->findChildren<QAction*>()) {
+      QVERIFY2(!a->shortcuts().contains(QKeySequence("Ctrl+P")), qPrintable(a->text()));
+      if (a->text().contains("Redo")) redo = a;
+    }
+    QVERIFY(redo);
+    QVERIFY(redo->shortcuts().contains(QKeySequence("Ctrl+Shift+Z")));
+    QVERIFY(redo->shortcuts().contains(QKeySequence("Ctrl+Y")));
+    QApplication::setActiveWindow(window_.get());
+    window_->viewport()->setFocus();
+    for (const QKeyCombination key : {QKeyCombination(Qt::ControlModifier, Qt::Key_Y),
+                                      QKeyCombination(Qt::ControlModifier | Qt::ShiftModifier, Qt::Key_Z)}) {
+      session().setTarget(waist_, 870.0);
+      session().undoStack()->undo();
+      QVERIFY(!session().targets()[std::size_t(waist_)]);
+      QTest::keyClick(window_.get(), key.key(), key.keyboardModifiers());
+      QCOMPARE(session().targets()[std::size_t(waist_)], std::optional<double>(870.0));
+    }
+    waitForFinal();
+  }
+
+  // Auto-frame: a body larger than the view's framing is framed again; off, it is left cut.
+  void autoFrameKeepsATallBodyInView() {
+    Viewport* view = window_->viewport();
+    const double tall = session().range(stature_).high;
+    const int hip = session().model().measurementSet.indexOf("hip_circumference");
+    const auto grow = [&] { // taller and wider: whichever side binds the framing is outgrown
+      session().setTarget(stature_, tall);
+      session().setTarget(waist_, session().range(waist_).high);
+      session().setTarget(hip, session().range(hip).high);
+    };
+    view->setAutoFrame(false);
+    view->resetView();
+    waitForFinal();
+    QVERIFY(view->framingShare() <= 1.0);
+    const double before = view->framingShare();
+    grow();
+    waitForFinal();
+    qInfo("framing share %.3f before, %.3f after", before, view->framingShare());
+    QVERIFY2(view->framingShare() > 1.0, qPrintable(QString::number(view->framingShare())));
+    view->setAutoFrame(true);
+    QVERIFY(view->framingShare() <= 1.0 && view->framingShare() > 0.5);
+    session().resetAll();
+    waitForFinal();
+    grow();
+    waitForFinal();
+    QVERIFY2(view->framingShare() <= 1.0 && view->framingShare() > 0.5,
+             qPrintable(QString::number(view->framingShare())));
+    // A screenshot frames the body whatever the camera did.
+    view->setAutoFrame(false);
+    view->scene().renderer()->GetActiveCamera()->Dolly(3.0); // three times closer
+    QVERIFY(view->framingShare() > 1.0);
+    QVERIFY(window_->files().saveScreenshot(dir_.filePath("framed.png")));
+    QVERIFY(view->framingShare() <= 1.0);
+    view->setAutoFrame(true);
+  }
+
+  // The table: full names, the error in the display unit, never "-0.0", a click goes to the row.
+  void theErrorTableReadsAsItShould() {
+    session().setUnit(render::LengthUnit::Centimetre);
+    session().setTarget(waist_, 880.0);
+    waitForFinal();
+    ErrorTable* table = window_->errorTable();
+    QVERIFY(table->horizontalHeaderItem(ErrorTable::ErrorMm)->text().contains("cm"));
+    for (int r = 0; r < table->rowCount(); ++r) {
+      const QString name = table->item(r, ErrorTable::Name)->text();
+      QCOMPARE(table->columnWidth(ErrorTable::Name) >= table->fontMetrics().horizontalAdvance(name), true);
+      for (const int c : {int(ErrorTable::ErrorMm), int(ErrorTable::ErrorPercent)}) {
+        const QString text = table->item(r, c)->text();
+        QVERIFY2(!QRegularExpression("^[-\\x{2212}]0[.,]0*$").match(text).hasMatch(), qPrintable(text));
+      }
+    }
+    const int r = table->rowOf(stature_);
+    table->scrollToItem(table->item(r, 0));
+    const QRect cell = table->visualItemRect(table->item(r, ErrorTable::Target));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    QTRY_COMPARE(window_->focusWidget(), static_cast<QWidget*>(row(stature_)->spinBox()));
+    session().setUnit(render::LengthUnit::Millimetre);
+  }
+
+  // After Enter in a spin box the badge says at once that the new value is being predicted.
+  void theBadgeNeverShowsAStaleError() {
+    session().setTarget(waist_, 880.0);
+    waitForFinal();
+    QVERIFY(!row(waist_)->badge()->text().contains("predicting"));
+    row(waist_)->spinBox()->setValue(render::fromMillimetres(900.0, session().unit())); // Enter
+    QVERIFY2(row(waist_)->badge()->text().contains("predicting"), qPrintable(row(waist_)->badge()->text()));
+    waitForFinal();
+    QVERIFY(!row(waist_)->badge()->text().contains("predicting"));
+  }
+
+  // Percentiles are of the population's sex in ANSUR II: at the women's mean stature, P50.
+  void aSliderShowsItsAnsurPercentile() {
+    session().setPopulationSex(AnsurGroup::Female);
+    session().setTarget(stature_, 1628.5); // ANSUR II women's mean stature
+    const QString text = row(stature_)->percentileLabel()->text();
+    const int p = QRegularExpression("P(\\d+)").match(text).captured(1).toInt();
+    QVERIFY2(std::abs(p - 50) <= 2, qPrintable(text));
+    QVERIFY(text.contains(QString::fromUtf8("\u2013"))); // with ANSUR's minimum and maximum
+    session().setPopulationSex(AnsurGroup::Male);
+    const int male = QRegularExpression("P(\\d+)").match(row(stature_)->percentileLabel()->text())
+                         .captured(1).toInt();
+    QVERIFY2(male < 10, qPrintable(row(stature_)->percentileLabel()->text())); // short for a man
+    session().setPopulationSex(AnsurGroup::Mixed);
+    waitForFinal();
+  }
+
+  // A preset sets the stature of that percentile person (one step) and infers the rest.
+  void presetsSetThePercentileStature() {
+    for (const Preset& p : standardPresets()) {
+      window_->applyPreset(p);
+      QCOMPARE(session().targets()[std::size_t(stature_)], std::optional<double>(p.statureMm()));
+      for (int i = 0; i < session().count(); ++i)
+        if (i != stature_) QVERIFY(!session().targets()[std::size_t(i)]);
+    }
+    QVERIFY(session().undoStack()->undoText().contains("95th percentile man"));
+    QVERIFY(std::abs(standardPresets()[5].statureMm() - 1870) < 15); // ANSUR II men's P95
+    QVERIFY(std::abs(standardPresets()[0].statureMm() - 1526) < 15); // women's P5
+    waitForFinal();
+    QVERIFY(std::abs(measured(stature_) - standardPresets()[5].statureMm()) < 1.0);
+  }
+
+  // The manikin dialog predicts and writes a family of known size.
+  void aManikinFamilyIsPredictedAndWritten() {
+    ManikinDialog* dialog = window_->showManikinDialog();
+    QVERIFY(dialog);
+    const ManikinRequest request = dialog->request(); // of the test model: stature and waist
+    QCOMPARE(int(request.keys.size()), 2);
+    QTemporaryDir out;
+    dialog->setFolder(out.path());
+    dialog->setCoverage(0.95);
+    QSignalSpy done(dialog, &ManikinDialog::done);
+    dialog->start();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 30000);
+    QVERIFY2(done.at(0).at(0).toBool(), qPrintable(done.at(0).at(1).toString()));
+    QCOMPARE(dialog->table()->rowCount(), 4); // 2 keys: 4 axis ends
+    QCOMPARE(dialog->writtenFiles().size(), 5);
+    for (const QString& f : dialog->writtenFiles()) QVERIFY2(QFile::exists(f), qPrintable(f));
+    dialog->setLayout(ManikinLayout::Corners);
+    dialog->start();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 30000);
+    QCOMPARE(dialog->table()->rowCount(), 4); // 2^2 corners
+    dialog->close();
   }
 
   void aGoodTrainingSetOpensWithProgressAndIsCached() {
