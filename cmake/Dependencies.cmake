@@ -3,6 +3,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED CONFIG) # targets OpenMeshCore, OpenMeshTools; no version file
 find_package(ZLIB REQUIRED)            # reads MakeHuman's .target.gz files
 find_package(Threads REQUIRED)
+find_package(TinyGLTF REQUIRED CONFIG) # libtinygltf-dev: writes glTF 2.0 binary (.glb)
 
 # LBFGS++ 0.1.0 is header-only in /usr/include and ships no CMake config.
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)

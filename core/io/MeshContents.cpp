@@ -42,4 +42,11 @@ TriangleMesh extractGroup(const MeshContents& contents, std::string_view group,
   return result;
 }
 
+std::vector<std::string> unitComments(const MeshWriteOptions& options) {
+  std::vector<std::string> lines;
+  if (!options.unit.empty()) lines.push_back("units: " + options.unit);
+  if (!options.up.empty()) lines.push_back("up: " + options.up);
+  return lines;
+}
+
 } // namespace mensura

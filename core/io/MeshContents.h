@@ -52,7 +52,18 @@ struct MeshWriteOptions {
   bool bigEndian = false;               // binary PLY only
   bool singlePrecision = false;         // PLY only: float instead of double coordinates
   const VertexColors* colors = nullptr; // optional, one row per vertex
+  // Optional, one unit row per vertex: OBJ `vn` lines (faces then read `f a//a b//b c//c`),
+  // PLY nx, ny, nz properties of the coordinates' type. STL stores facet normals of its own.
+  const Vertices* normals = nullptr;
+  // The length unit ("mm", "cm", "m", "in") and the up axis ("+y", "-z", ...) of the
+  // coordinates, for people and tools: OBJ `# units: mm` and PLY `comment units mm` lines, a
+  // binary STL's header text, glTF's asset extras. Empty: not written.
+  std::string unit;
+  std::string up;
 };
+
+// The comment lines that say `options.unit` and `options.up` ("units: mm", "up: +z").
+std::vector<std::string> unitComments(const MeshWriteOptions& options);
 
 // The triangles read under OBJ group `group`, with only the vertices they use, kept in their
 // original order (so a contiguous block such as MakeHuman's `body` keeps its numbering).

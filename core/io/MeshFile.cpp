@@ -3,6 +3,7 @@
 #include "core/common/InputError.h"
 #include "core/io/AtomicFile.h"
 #include "core/io/FileBytes.h"
+#include "core/io/GlbFile.h"
 #include "core/io/ObjFile.h"
 #include "core/io/OffFile.h"
 #include "core/io/PlyFile.h"
@@ -23,14 +24,18 @@ std::string lowerExtension(const std::filesystem::path& path) {
 
 MeshFormat requireFormat(const std::filesystem::path& path, bool forWriting) {
   const std::optional<MeshFormat> format = meshFormatOf(path);
-  if (!format || (forWriting && (*format == MeshFormat::Off || *format == MeshFormat::Stl))) {
-    const std::string extension = path.extension().string();
-    throw InputError(path.string(),
-                     (extension.empty() ? std::string("no file extension")
-                                        : "unknown mesh extension '" + extension + "'") +
-                         (forWriting ? "; Mensura writes .obj and .ply"
-                                     : "; Mensura reads .obj, .ply, .off and .stl"));
-  }
+  const std::string extension = path.extension().string();
+  const std::string known = forWriting ? "; Mensura writes .obj, .ply, .stl and .glb"
+                                       : "; Mensura reads .obj, .ply, .off and .stl";
+  if (!format)
+    throw InputError(path.string(), (extension.empty() ? std::string("no file extension")
+                                                       : "unknown mesh extension '" + extension +
+                                                             "'") +
+                                        known);
+  if (forWriting ? *format == MeshFormat::Off : *format == MeshFormat::Glb)
+    throw InputError(path.string(), "Mensura does not " +
+                                        std::string(forWriting ? "write" : "read") + " '" +
+                                        extension + "' files" + known);
   return *format;
 }
 
@@ -46,10 +51,30 @@ void checkWritable(const TriangleMesh& mesh, const MeshWriteOptions& options,
     throw InputError(target, "cannot write " + std::to_string(options.colors->rows()) +
                                  " colours for " + std::to_string(mesh.vertexCount()) +
                                  " vertices");
+  if (options.normals &&
+      (options.normals->rows() != mesh.vertices.rows() || !options.normals->allFinite()))
+    throw InputError(target, "cannot write " + std::to_string(options.normals->rows()) +
+                                 " normals (finite, one per vertex) for " +
+                                 std::to_string(mesh.vertexCount()) + " vertices");
+  for (const std::string* text : {&options.unit, &options.up})
+    if (text->find_first_of("\r\n") != std::string::npos)
+      throw InputError(target, "a unit or axis name cannot hold a line break");
 }
 
 std::string encode(const TriangleMesh& mesh, MeshFormat format, const MeshWriteOptions& options) {
-  return format == MeshFormat::Obj ? encodeObj(mesh, options.colors) : encodePly(mesh, options);
+  switch (format) {
+  case MeshFormat::Obj:
+    return encodeObj(mesh, options);
+  case MeshFormat::Ply:
+    return encodePly(mesh, options);
+  case MeshFormat::Stl:
+    return encodeStl(mesh, options);
+  case MeshFormat::Glb:
+    return encodeGlb(mesh, options);
+  case MeshFormat::Off:
+    break;
+  }
+  throw InputError("mesh", "Mensura writes .obj, .ply, .stl and .glb only");
 }
 
 } // namespace
@@ -60,6 +85,7 @@ std::optional<MeshFormat> meshFormatOf(const std::filesystem::path& path) {
   if (extension == ".ply") return MeshFormat::Ply;
   if (extension == ".off") return MeshFormat::Off;
   if (extension == ".stl") return MeshFormat::Stl;
+  if (extension == ".glb") return MeshFormat::Glb;
   return std::nullopt;
 }
 
@@ -84,8 +110,10 @@ MeshContents readMeshBuffer(std::string_view bytes, const std::string& source, M
     return readOff(bytes, source, options);
   case MeshFormat::Stl:
     return readStl(bytes, source, options);
+  case MeshFormat::Glb:
+    break;
   }
-  throw InputError(source, "unknown mesh format");
+  throw InputError(source, "Mensura does not read this mesh format");
 }
 
 MeshContents readMeshContents(const std::filesystem::path& path, const MeshReadOptions& options) {
@@ -110,8 +138,6 @@ void writeMesh(const std::filesystem::path& path, const TriangleMesh& mesh,
 
 std::string encodeMesh(const TriangleMesh& mesh, MeshFormat format,
                        const MeshWriteOptions& options) {
-  if (format != MeshFormat::Obj && format != MeshFormat::Ply)
-    throw InputError("mesh", "Mensura writes .obj and .ply only");
   checkWritable(mesh, options, "mesh");
   return encode(mesh, format, options);
 }

@@ -1,7 +1,8 @@
 #pragma once
-// Mesh files by extension: .obj and .ply are read and written, .off and .stl read. The one entry
-// point for the rest of Mensura; the per-format files (ObjFile, PlyFile, OffFile, StlFile) hold
-// the parsers. Every read is validated (see MeshContents.h and MeshValidation.h) and every
+// Mesh files by extension: .obj, .ply and .stl are read and written, .off read, .glb (glTF 2.0
+// binary) written. The one entry point for the rest of Mensura; the per-format files (ObjFile,
+// PlyFile, OffFile, StlFile, GlbFile) hold the parsers and encoders. Exports in another unit
+// or axis convention go through core/io/MeshExport.h, which ends here. Every read is validated (see MeshContents.h and MeshValidation.h) and every
 // write goes through AtomicFile.
 
 #include "core/io/MeshContents.h"
@@ -13,7 +14,7 @@
 
 namespace mensura {
 
-enum class MeshFormat { Obj, Ply, Off, Stl };
+enum class MeshFormat { Obj, Ply, Off, Stl, Glb };
 
 // The format of a path's extension (case-insensitive), or nullopt if it is none of ours.
 std::optional<MeshFormat> meshFormatOf(const std::filesystem::path& path);
@@ -35,15 +36,17 @@ MeshContents readMeshBuffer(std::string_view bytes, const std::string& source, M
 TriangleMesh readMesh(const std::filesystem::path& path, const MeshReadOptions& options = {},
                       MeshReadReport* report = nullptr);
 
-// Writes an .obj or .ply file atomically (a failure leaves any old file untouched).
+// Writes an .obj, .ply, .stl (binary) or .glb file atomically (a failure leaves any old file
+// untouched).
 // path:    in, the target; its extension chooses the format
-// mesh:    in, checked first: finite coordinates, indices in range, colours one row per vertex
-// options: in, PLY encoding and precision, optional colours
+// mesh:    in, checked first: finite coordinates, indices in range, colours and normals one
+//          row per vertex
+// options: in, PLY encoding and precision, optional colours and normals, unit and up comments
 // Throws InputError naming the path for an unsupported extension, an invalid mesh or an OS error.
 void writeMesh(const std::filesystem::path& path, const TriangleMesh& mesh,
                const MeshWriteOptions& options = {});
 
-// The bytes writeMesh would write (for tests and seeds). format: in, Obj or Ply.
+// The bytes writeMesh would write (for tests and seeds). format: in, not Off.
 std::string encodeMesh(const TriangleMesh& mesh, MeshFormat format,
                        const MeshWriteOptions& options = {});
 

@@ -216,18 +216,27 @@ MeshContents readObj(std::string_view text, const std::string& source,
   return ObjParser(text, source, options).parse();
 }
 
-std::string encodeObj(const TriangleMesh& mesh, const VertexColors* colors) {
+std::string encodeObj(const TriangleMesh& mesh, const MeshWriteOptions& options) {
+  const VertexColors* colors = options.colors;
+  const Vertices* normals = options.normals;
   std::string body = "# written by Mensura " MENSURA_VERSION "\n# " +
                      std::to_string(mesh.vertexCount()) + " vertices, " +
                      std::to_string(mesh.faceCount()) + " triangles\n";
-  body.reserve(body.size() + static_cast<std::size_t>(mesh.vertexCount()) * (colors ? 96 : 64) +
-               static_cast<std::size_t>(mesh.faceCount()) * 24);
-  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
-    body += 'v';
+  for (const std::string& comment : unitComments(options))
+    body += "# " + comment + "\n";
+  body.reserve(body.size() +
+               static_cast<std::size_t>(mesh.vertexCount()) *
+                   (64 + (colors ? 32 : 0) + (normals ? 64 : 0)) +
+               static_cast<std::size_t>(mesh.faceCount()) * (normals ? 48 : 24));
+  const auto appendRow = [&body](const char* keyword, const Vertices& rows, Eigen::Index v) {
+    body += keyword;
     for (int k = 0; k < 3; ++k) {
       body += ' ';
-      appendNumber(body, mesh.vertices(v, k)); // shortest form that reads back exactly
+      appendNumber(body, rows(v, k)); // shortest form that reads back exactly
     }
+  };
+  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
+    appendRow("v", mesh.vertices, v);
     if (colors)
       for (int k = 0; k < 3; ++k) {
         body += ' ';
@@ -235,19 +244,28 @@ std::string encodeObj(const TriangleMesh& mesh, const VertexColors* colors) {
       }
     body += '\n';
   }
+  if (normals)
+    for (Eigen::Index v = 0; v < normals->rows(); ++v) {
+      appendRow("vn", *normals, v);
+      body += '\n';
+    }
   for (Eigen::Index t = 0; t < mesh.faces.rows(); ++t) {
     body += 'f';
     for (int k = 0; k < 3; ++k) {
       body += ' ';
       appendNumber(body, mesh.faces(t, k) + 1);
+      if (normals) { // the normal of a corner is its vertex's: the same index
+        body += "//";
+        appendNumber(body, mesh.faces(t, k) + 1);
+      }
     }
     body += '\n';
   }
   return body;
 }
 
-void writeObj(std::ostream& out, const TriangleMesh& mesh, const VertexColors* colors) {
-  const std::string bytes = encodeObj(mesh, colors);
+void writeObj(std::ostream& out, const TriangleMesh& mesh, const MeshWriteOptions& options) {
+  const std::string bytes = encodeObj(mesh, options);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 

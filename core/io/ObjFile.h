@@ -19,12 +19,13 @@ namespace mensura {
 MeshContents readObj(std::string_view text, const std::string& source,
                      const MeshReadOptions& options = {});
 
-// out:    out, receives the file
-// mesh:   in, must be valid (writeMesh checks it)
-// colors: in, optional, written as `v x y z r g b` with channels in 0..1
-void writeObj(std::ostream& out, const TriangleMesh& mesh, const VertexColors* colors = nullptr);
+// out:     out, receives the file
+// mesh:    in, must be valid (writeMesh checks it)
+// options: in, optional colours (`v x y z r g b`, channels in 0..1), normals (`vn`, and faces
+//          `f a//a b//b c//c`) and comment lines; the PLY settings are ignored
+void writeObj(std::ostream& out, const TriangleMesh& mesh, const MeshWriteOptions& options = {});
 
 // The same file as text in memory.
-std::string encodeObj(const TriangleMesh& mesh, const VertexColors* colors = nullptr);
+std::string encodeObj(const TriangleMesh& mesh, const MeshWriteOptions& options = {});
 
 } // namespace mensura

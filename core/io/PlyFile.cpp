@@ -697,6 +697,7 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
 
 std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options) {
   const VertexColors* colors = options.colors;
+  const Vertices* normals = options.normals;
   const bool single = options.singlePrecision;
   const char* scalar = single ? "float" : "double";
   std::string header = "ply\nformat ";
@@ -704,9 +705,14 @@ std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options)
             : options.bigEndian ? "binary_big_endian"
                                 : "binary_little_endian";
   header += " 1.0\ncomment written by Mensura " MENSURA_VERSION "\n";
+  for (const std::string& comment : unitComments(options))
+    header += "comment " + comment + "\n";
   header += "element vertex " + std::to_string(mesh.vertexCount()) + "\n";
   for (const char* axis : {"x", "y", "z"})
     header += std::string("property ") + scalar + " " + axis + "\n";
+  if (normals)
+    for (const char* axis : {"nx", "ny", "nz"})
+      header += std::string("property ") + scalar + " " + axis + "\n";
   if (colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   header += "element face " + std::to_string(mesh.faceCount()) + "\n";
   header += "property list uchar int vertex_indices\nend_header\n";
@@ -716,17 +722,21 @@ std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options)
   std::string body = std::move(header);
   if (options.binary) {
     const bool swap = options.bigEndian != (std::endian::native == std::endian::big);
-    const std::size_t vertexBytes = 3 * (single ? 4 : 8) + (colors ? 3 : 0);
+    const std::size_t vertexBytes = (normals ? 6 : 3) * (single ? 4 : 8) + (colors ? 3 : 0);
     std::size_t at = body.size();
     body.resize(at + n * vertexBytes + f * 13);
-    for (std::size_t v = 0; v < n; ++v) {
+    const auto storeRow = [&](const Vertices& rows, std::size_t v) {
       for (int k = 0; k < 3; ++k) {
-        const double value = mesh.vertices(static_cast<Eigen::Index>(v), k);
+        const double value = rows(static_cast<Eigen::Index>(v), k);
         if (single)
           store(body, at, static_cast<float>(value), swap);
         else
           store(body, at, value, swap);
       }
+    };
+    for (std::size_t v = 0; v < n; ++v) {
+      storeRow(mesh.vertices, v);
+      if (normals) storeRow(*normals, v);
       if (colors)
         for (int k = 0; k < 3; ++k)
           store(body, at, (*colors)(static_cast<Eigen::Index>(v), k), false);
@@ -737,12 +747,17 @@ std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options)
         store(body, at, mesh.faces(static_cast<Eigen::Index>(t), k), swap);
     }
   } else {
-    body.reserve(body.size() + n * (single ? 40 : 64) + f * 24);
+    body.reserve(body.size() + n * (single ? 40 : 64) * (normals ? 2 : 1) + f * 24);
     for (std::size_t v = 0; v < n; ++v) {
       for (int k = 0; k < 3; ++k) {
         if (k > 0) body += ' ';
         appendNumber(body, mesh.vertices(static_cast<Eigen::Index>(v), k), single);
       }
+      if (normals)
+        for (int k = 0; k < 3; ++k) {
+          body += ' ';
+          appendNumber(body, (*normals)(static_cast<Eigen::Index>(v), k), single);
+        }
       if (colors)
         for (int k = 0; k < 3; ++k) {
           body += ' ';

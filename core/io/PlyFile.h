@@ -2,8 +2,9 @@
 // PLY (Stanford polygon format): ASCII, binary little- and big-endian.
 // Reads a `vertex` element with x, y, z of any numeric type and optional red, green, blue (other
 // properties skipped) and a `face` element with a `vertex_indices` (or `vertex_index`) list;
-// every other element is skipped. Writes double (or float) coordinates, optional uchar colours
-// and `list uchar int vertex_indices`.
+// every other element is skipped. Writes double (or float) coordinates, optional nx, ny, nz
+// normals of the same type, optional uchar colours, `comment` lines and
+// `list uchar int vertex_indices`.
 
 #include "core/io/MeshContents.h"
 

@@ -2,6 +2,7 @@
 
 #include "core/io/MeshBuilder.h"
 #include "core/io/TextScanner.h"
+#include "core/mesh/VertexNormals.h"
 
 #include <algorithm>
 #include <array>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <type_traits>
 #include <vector>
 
 namespace mensura {
@@ -209,6 +211,43 @@ MeshContents readStl(std::string_view bytes, const std::string& source,
   MeshContents contents = builder.finish();
   contents.report.warnings.insert(contents.report.warnings.end(), warnings.begin(), warnings.end());
   return contents;
+}
+
+namespace {
+
+template <class T> void storeLittleEndian(std::string& out, std::size_t& at, T value) {
+  static_assert(sizeof(T) == 2 || sizeof(T) == 4);
+  auto bits = std::bit_cast<std::conditional_t<sizeof(T) == 2, std::uint16_t, std::uint32_t>>(value);
+  if constexpr (std::endian::native == std::endian::big) {
+    if constexpr (sizeof(T) == 2) bits = __builtin_bswap16(bits);
+    else bits = __builtin_bswap32(bits);
+  }
+  std::memcpy(out.data() + at, &bits, sizeof bits);
+  at += sizeof bits;
+}
+
+} // namespace
+
+std::string encodeStl(const TriangleMesh& mesh, const MeshWriteOptions& options) {
+  std::string header = "Mensura " MENSURA_VERSION " binary STL";
+  for (const std::string& comment : unitComments(options))
+    header += "; " + comment;
+  header.resize(80, ' ');
+  const auto count = static_cast<std::uint32_t>(mesh.faceCount());
+  std::string bytes = header;
+  bytes.resize(binaryHeaderBytes + binaryTriangleBytes * std::size_t{count});
+  std::size_t at = 80;
+  storeLittleEndian(bytes, at, count);
+  const Vertices normals = faceNormals(mesh);
+  for (Eigen::Index t = 0; t < mesh.faces.rows(); ++t) {
+    for (int k = 0; k < 3; ++k)
+      storeLittleEndian(bytes, at, static_cast<float>(normals(t, k)));
+    for (int corner = 0; corner < 3; ++corner)
+      for (int k = 0; k < 3; ++k)
+        storeLittleEndian(bytes, at, static_cast<float>(mesh.vertices(mesh.faces(t, corner), k)));
+    storeLittleEndian(bytes, at, std::uint16_t{0});
+  }
+  return bytes;
 }
 
 } // namespace mensura

@@ -150,8 +150,14 @@ private slots:
     options.colors = &tooFew;
     expectInputError([&] { writeMesh(path, test::unitCube(), options); }, "keep.obj",
                      "3 colours for 8 vertices", -1);
-    expectInputError([&] { writeMesh(temp("out.stl"), test::unitCube()); }, "out.stl",
-                     "Mensura writes .obj and .ply", -1);
+    const Vertices nanNormals = Vertices::Constant(8, 3, std::numeric_limits<double>::quiet_NaN());
+    MeshWriteOptions badNormals;
+    badNormals.normals = &nanNormals;
+    expectInputError([&] { writeMesh(path, test::unitCube(), badNormals); }, "keep.obj",
+                     "normals (finite, one per vertex)", -1);
+    expectInputError([&] { writeMesh(temp("out.off"), test::unitCube()); }, "out.off",
+                     "Mensura does not write '.off' files; Mensura writes .obj, .ply, .stl and .glb",
+                     -1);
     QCOMPARE(readFileBytes(path, 100), std::string("the old file"));
   }
 

@@ -97,12 +97,42 @@ private slots:
     for (int v = 0; v < 8; ++v)
       colors.row(v) << v * 36, 255 - v, (v * 101) % 256;
     std::ostringstream out;
-    writeObj(out, mesh, &colors);
+    MeshWriteOptions options;
+    options.colors = &colors;
+    writeObj(out, mesh, options);
     const MeshContents back = readObj(out.str(), "cube.obj");
     QCOMPARE(back.mesh.vertices, mesh.vertices);
     QCOMPARE(back.mesh.faces, mesh.faces);
     QCOMPARE(back.colors, colors);
     QVERIFY(back.report.warnings.empty());
+  }
+
+  void writesNormalsAndTheUnit() {
+    const TriangleMesh mesh = test::unitCube();
+    Vertices normals(8, 3);
+    for (int v = 0; v < 8; ++v)
+      normals.row(v) = (mesh.vertices.row(v).array() - 0.5).matrix().normalized();
+    MeshWriteOptions options;
+    options.normals = &normals;
+    options.unit = std::string("cm"); // not = "cm": GCC 12 warns falsely (-Wmaybe-uninitialized)
+    options.up = std::string("+z");
+    const std::string text = encodeObj(mesh, options);
+    QVERIFY(text.find("\n# units: cm\n# up: +z\n") != std::string::npos);
+    QVERIFY(text.find("\nf 1//1 4//4 3//3\n") != std::string::npos);
+    const MeshContents back = readObj(text, "cube.obj");
+    QCOMPARE(back.mesh.vertices, mesh.vertices);
+    QCOMPARE(back.mesh.faces, mesh.faces);
+    // Each vn line reads back as written (shortest exact form).
+    std::istringstream lines(text);
+    int v = 0;
+    for (std::string line; std::getline(lines, line);) {
+      if (!line.starts_with("vn ")) continue;
+      std::istringstream in(line.substr(3));
+      double x, y, z;
+      in >> x >> y >> z;
+      QCOMPARE(Eigen::RowVector3d(x, y, z), Eigen::RowVector3d(normals.row(v++)));
+    }
+    QCOMPARE(v, 8);
   }
 
   void reportsNonManifoldEdgesOrRefusesThem() {

@@ -94,12 +94,19 @@ private slots:
     QFETCH(bool, bigEndian);
     const TriangleMesh mesh = wavySheet(30);
     const VertexColors colors = rainbow(mesh.vertexCount());
+    // Normals sit between the coordinates and the colours: the reader must skip them exactly.
+    const Vertices normals = mesh.vertices.rowwise().normalized();
     MeshWriteOptions options;
     options.binary = binary;
     options.bigEndian = bigEndian;
     options.colors = &colors;
+    options.normals = &normals;
+    options.unit = std::string("mm"); // not = "mm": GCC 12 warns falsely (-Wmaybe-uninitialized)
     const std::string bytes = encode(mesh, options);
     QVERIFY(bytes.starts_with("ply\nformat "));
+    QVERIFY(bytes.find("\ncomment units: mm\n") != std::string::npos);
+    QVERIFY(bytes.find("property double z\nproperty double nx\nproperty double ny\n"
+                       "property double nz\nproperty uchar red\n") != std::string::npos);
     QVERIFY(bytes.find(!binary     ? "ascii"
                        : bigEndian ? "binary_big_endian"
                                    : "binary_little_endian") != std::string::npos);

@@ -60,6 +60,34 @@ private slots:
     QCOMPARE(c.mesh.faces.row(0), (Eigen::RowVector3i(0, 1, 2)));
   }
 
+  void writesBinaryThatReadsBack() {
+    TriangleMesh cube = test::unitCube();
+    cube.vertices *= 0.1; // not exact in float
+    MeshWriteOptions options;
+    options.unit = std::string("cm"); // not = "cm": GCC 12 warns falsely (-Wmaybe-uninitialized)
+    options.up = std::string("+z");
+    const std::string bytes = encodeStl(cube, options);
+    QCOMPARE(bytes.size(), std::size_t(84 + 50 * 12));
+    QVERIFY(bytes.starts_with("Mensura " MENSURA_VERSION " binary STL; units: cm; up: +z"));
+    std::uint32_t count = 0;
+    std::memcpy(&count, bytes.data() + 80, 4);
+    QCOMPARE(count, 12u);
+    // The first facet's normal: the cube's bottom face (corners 0, 3, 2) faces -Z.
+    float normal[3];
+    std::memcpy(normal, bytes.data() + 84, 12);
+    QCOMPARE(normal[0], 0.0f);
+    QCOMPARE(normal[1], 0.0f);
+    QCOMPARE(normal[2], -1.0f);
+    const MeshContents back = readStl(bytes, "cube.stl");
+    QCOMPARE(back.mesh.vertexCount(), 8); // welded again
+    QCOMPARE(back.mesh.faceCount(), 12);
+    QCOMPARE(back.report.boundaryEdges, 0L);
+    for (Eigen::Index i = 0; i < back.mesh.vertices.size(); ++i) {
+      const double v = back.mesh.vertices.data()[i];
+      QVERIFY(v == double(0.0f) || v == double(float(0.1)));
+    }
+  }
+
   void asciiEqualsBinary() {
     const MeshContents ascii = readStlFile("cube-ascii.stl");
     const MeshContents binary = readStlFile("cube-binary.stl");
