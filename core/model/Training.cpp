@@ -57,8 +57,9 @@ void measureSubjects(const TrainingSet& set, const Measurer& measurer,
       } catch (...) {
         errors[static_cast<std::size_t>(i)] = std::current_exception();
       }
-      ++done;
-      if (reports && progress) progress("measuring", done.load(), n);
+      // The last subject is reported once, after the workers have joined.
+      const int finished = ++done;
+      if (reports && progress && finished < n) progress("measuring", finished, n);
     }
   };
   const int count = std::clamp(threads > 0 ? threads : int(std::thread::hardware_concurrency()), 1,

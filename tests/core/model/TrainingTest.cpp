@@ -9,6 +9,8 @@
 
 #include <QtTest>
 
+#include <map>
+
 using namespace mensura;
 
 class TrainingTest : public QObject {
@@ -44,6 +46,22 @@ private slots:
                                                 model.trainingMeasurements.row(4).transpose());
     const Vertices predicted = shapeFromWeights(model.shapeSpace, z.cwiseProduct(model.shapeSpace.sd));
     QVERIFY((predicted - set.subjects[4].vertices).rowwise().norm().maxCoeff() < 2.0);
+  }
+
+  void reportsTheEndOfEachStepOnce() {
+    const TrainingSet set = test::toyTrainingSet(16, 1000);
+    for (const int threads : {1, 2, 4}) {
+      std::map<std::string, int> ends;
+      int lastDone = -1;
+      trainModel(set, {1.0, threads}, [&](const std::string& step, int done, int total) {
+        if (step == "measuring") {
+          QVERIFY2(done > lastDone, qPrintable(QString("%1 after %2").arg(done).arg(lastDone)));
+          lastDone = done;
+        }
+        if (done == total) ++ends[step];
+      });
+      QCOMPARE(ends, (std::map<std::string, int>{{"feature analysis", 1}, {"measuring", 1}, {"pca", 1}}));
+    }
   }
 
   void varianceShareReducesTheComponents() {
