@@ -13,6 +13,7 @@ add_executable(mensura-cli
   EvalCommand.cpp
   SynthCommand.cpp
   ManikinsCommand.cpp
+  ProgressLine.cpp
 )
 target_link_libraries(mensura-cli PRIVATE mensura_core mensura_warnings)
 if(TARGET mensura_render) # not in GUI-less builds (the fuzz preset)

@@ -3,6 +3,7 @@
 // and our full pipeline; a JSON report, Markdown tables and, with a display, VTK charts and the
 // small-training-set picture strip.
 #include "CommandLine.h"
+#include "ProgressLine.h"
 #include "Subcommands.h"
 
 #include "core/common/InputError.h"
@@ -112,27 +113,25 @@ int runEval(int argc, char** argv) {
         throw InputError(cl.text(name), "its folder does not exist");
     }
 
+  ProgressLine progress(quiet);
   TrainingSetLoadOptions load;
   load.threads = options.threads;
+  load.progress = [&](int done, int total) { progress.update("loading", done, total); };
   const TrainingSet set = loadTrainingSet(cl.required("set"), load);
+  progress.clear();
   if (!quiet)
     std::fprintf(stderr, "%s: %zu subjects of %d vertices, %zu measurements\n", set.name.c_str(),
                  set.subjects.size(), set.templateMesh.vertexCount(),
                  set.measurementSet.measurements.size());
-  std::string lastStep;
-  const auto progress = [&](const std::string& step, int done, int total) {
-    if (quiet) return;
-    if (step != lastStep && !lastStep.empty()) std::fprintf(stderr, "\n");
-    lastStep = step;
-    std::fprintf(stderr, "\r%s %d / %d", step.c_str(), done, total);
-  };
   EvaluationResult result;
   try {
-    result = runEvaluation(set, options, progress);
+    result = runEvaluation(set, options, [&](const std::string& step, int done, int total) {
+      progress.update(step, done, total);
+    });
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  if (!quiet) std::fprintf(stderr, "\n");
+  progress.finish();
 
   std::optional<SmallSetResult> small;
   if (cl.given("small-set")) {

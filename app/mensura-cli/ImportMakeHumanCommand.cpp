@@ -2,6 +2,7 @@
 // (base.obj + targets), with adults sampled per sex, and optionally a report comparing the
 // population's measurements with ANSUR II.
 #include "CommandLine.h"
+#include "ProgressLine.h"
 #include "Subcommands.h"
 
 #include "core/io/AtomicFile.h"
@@ -57,7 +58,8 @@ int runImportMakeHuman(int argc, char** argv) {
       .flag("no-detail", "macro targets only (no measure/ and regional modifiers)")
       .option("report", "FILE",
               "also write the comparison with ANSUR II per sex (.json, else Markdown)")
-      .option("ansur", "DIR", "ANSUR II folder for --report (default: DATA/../ansur2)");
+      .option("ansur", "DIR", "ANSUR II folder for --report (default: DATA/../ansur2)")
+      .flag("quiet", "print nothing but errors");
   if (!cl.parse(argc, argv)) return 0;
 
   MakeHumanImportOptions options;
@@ -84,21 +86,28 @@ int runImportMakeHuman(int argc, char** argv) {
     throw UsageError("--format must be ply or obj, not '" + format + "'");
   if (options.subjects < 1) throw UsageError("--subjects must be at least 1");
 
+  const bool quiet = cl.given("quiet");
+  ProgressLine progress(quiet);
+  progress.update("reading the base mesh and targets", 0, 0);
+  options.progress = [&](int done, int total) { progress.update("bodies", done, total); };
+  writeOptions.progress = [&](int done, int total) { progress.update("writing", done, total); };
   const auto start = std::chrono::steady_clock::now();
   MakeHumanImportReport report;
   const TrainingSet set = importMakeHuman(options, &report);
   const auto built = std::chrono::steady_clock::now();
   writeTrainingSet(out, set, writeOptions);
+  progress.clear();
   const double building = std::chrono::duration<double>(built - start).count();
   const double writing =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count();
-  std::printf("%s: %d subjects of %d vertices, %zu measurements, %zu landmarks, %zu parts\n"
-              "time: %.2f s (%.2f s base mesh and %d targets, %.2f s morphing and measuring, "
-              "%.2f s writing)\n",
-              out.string().c_str(), options.subjects, set.templateMesh.vertexCount(),
-              set.measurementSet.measurements.size(), set.measurementSet.landmarks.size(),
-              set.measurementSet.parts.size(), building + writing, report.secondsLoading,
-              report.targetsParsed, report.secondsBuilding, writing);
+  if (!quiet)
+    std::printf("%s: %d subjects of %d vertices, %zu measurements, %zu landmarks, %zu parts\n"
+                "time: %.2f s (%.2f s base mesh and %d targets, %.2f s morphing and measuring, "
+                "%.2f s writing)\n",
+                out.string().c_str(), options.subjects, set.templateMesh.vertexCount(),
+                set.measurementSet.measurements.size(), set.measurementSet.landmarks.size(),
+                set.measurementSet.parts.size(), building + writing, report.secondsLoading,
+                report.targetsParsed, report.secondsBuilding, writing);
 
   if (cl.given("report")) {
     const std::filesystem::path reportFile = cl.text("report");
@@ -129,7 +138,7 @@ int runImportMakeHuman(int argc, char** argv) {
                     building + writing, report.targetsParsed, out.string().c_str());
       writeFileAtomically(reportFile, std::string(header) + comparisonMarkdown(rows));
     }
-    std::printf("report: %s\n", reportFile.string().c_str());
+    if (!quiet) std::printf("report: %s\n", reportFile.string().c_str());
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 // analysis, after stage 1 and at the end, the final absolute error; the time and iterations of
 // each stage and the Mahalanobis distance of the result's projection onto the PCA space.
 #include "CommandLine.h"
+#include "ProgressLine.h"
 #include "Subcommands.h"
 
 #include "core/common/InputError.h"
@@ -23,7 +24,6 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
-#include <mutex>
 #include <thread>
 
 namespace mensura::cli {
@@ -173,7 +173,7 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
   std::vector<JsonValue> reports(rows);
   std::vector<std::exception_ptr> failures(rows);
   std::atomic<std::size_t> next{0}, done{0};
-  std::mutex printing;
+  ProgressLine progress(cl.given("quiet"));
   const auto work = [&] {
     for (std::size_t row = next++; row < rows; row = next++) {
       try {
@@ -187,8 +187,7 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
       } catch (...) {
         failures[row] = std::current_exception();
       }
-      const std::lock_guard lock(printing);
-      std::fprintf(stderr, "\r%zu / %zu", ++done, rows);
+      progress.update("bodies", long(++done), long(rows));
     }
   };
   const int threads = cl.integer("threads") > 0 ? cl.integer("threads")
@@ -198,7 +197,7 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
     for (int t = 0; t < threads; ++t)
       pool.emplace_back(work);
   }
-  std::fprintf(stderr, "\n");
+  progress.clear();
   for (const std::exception_ptr& f : failures)
     if (f) std::rethrow_exception(f);
   if (cl.given("report")) writeJsonFile(cl.text("report"), JsonValue(JsonValue::Array(reports)));

@@ -2,6 +2,7 @@
 // deformed to subjects whose measurements are sampled from ANSUR II per sex; optionally a
 // report comparing the measured population with ANSUR II.
 #include "CommandLine.h"
+#include "ProgressLine.h"
 #include "Subcommands.h"
 
 #include "core/io/AtomicFile.h"
@@ -28,7 +29,8 @@ int runSynth(int argc, char** argv) {
       .option("threads", "N", "worker threads (0: one per core)", "0")
       .option("report", "FILE",
               "also write the measured population against ANSUR II per sex (Markdown)")
-      .option("ansur", "DIR", "ANSUR II folder for --report", "../shared/data/ansur2");
+      .option("ansur", "DIR", "ANSUR II folder for --report", "../shared/data/ansur2")
+      .flag("quiet", "print nothing but errors");
   if (!cl.parse(argc, argv)) return 0;
 
   synth::SyntheticOptions options;
@@ -56,20 +58,30 @@ int runSynth(int argc, char** argv) {
   options.threads = cl.integer("threads");
   if (options.threads < 0) throw UsageError("--threads must be 0 or more");
 
+  const bool quiet = cl.given("quiet");
+  ProgressLine progress(quiet);
+  // The template is meshed first, with no count to show; the subjects then report each body.
+  progress.update("meshing the template", 0, 0);
+  options.progress = [&](int done, int total) { progress.update("bodies", done, total); };
   synth::SyntheticReport report;
   const TrainingSet set = synth::generateSyntheticPopulation(options, &report);
   const auto built = std::chrono::steady_clock::now();
-  writeTrainingSet(out, set);
+  TrainingSetWriteOptions writeOptions;
+  writeOptions.threads = options.threads;
+  writeOptions.progress = [&](int done, int total) { progress.update("writing", done, total); };
+  writeTrainingSet(out, set, writeOptions);
+  progress.clear();
   const double writing =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count();
-  std::printf("%s: %d subjects of %d vertices / %d triangles, %zu measurements\n"
-              "time: %.2f s template, %.2f s subjects (%.3f s each, wall clock), %.2f s "
-              "writing; worst fit error %.2f%% (%s)\n",
-              out.string().c_str(), options.subjects, set.templateMesh.vertexCount(),
-              set.templateMesh.faceCount(), set.measurementSet.measurements.size(),
-              report.secondsTemplate, report.secondsSubjects,
-              report.secondsSubjects / options.subjects, writing, 100.0 * report.worstFitError,
-              report.worstFitMeasurement.c_str());
+  if (!quiet)
+    std::printf("%s: %d subjects of %d vertices / %d triangles, %zu measurements\n"
+                "time: %.2f s template, %.2f s subjects (%.3f s each, wall clock), %.2f s "
+                "writing; worst fit error %.2f%% (%s)\n",
+                out.string().c_str(), options.subjects, set.templateMesh.vertexCount(),
+                set.templateMesh.faceCount(), set.measurementSet.measurements.size(),
+                report.secondsTemplate, report.secondsSubjects,
+                report.secondsSubjects / options.subjects, writing, 100.0 * report.worstFitError,
+                report.worstFitMeasurement.c_str());
 
   if (cl.given("report")) {
     const std::filesystem::path reportFile = cl.text("report");
@@ -83,7 +95,7 @@ int runSynth(int argc, char** argv) {
                   synth::toString(options.resolution), set.templateMesh.vertexCount(),
                   out.string().c_str());
     writeFileAtomically(reportFile, std::string(header) + makehuman::comparisonMarkdown(rows));
-    std::printf("report: %s\n", reportFile.string().c_str());
+    if (!quiet) std::printf("report: %s\n", reportFile.string().c_str());
   }
   return 0;
 }

@@ -1,6 +1,7 @@
 // mensura-cli train: measure a registered training set, build its PCA shape space and feature
 // analysis (paper §3.2) and save the model file that `predict` and the designer load.
 #include "CommandLine.h"
+#include "ProgressLine.h"
 #include "Subcommands.h"
 
 #include "core/io/ModelFile.h"
@@ -36,15 +37,21 @@ int runTrain(int argc, char** argv) {
   const bool quiet = cl.given("quiet");
 
   const auto start = std::chrono::steady_clock::now();
+  ProgressLine progress(quiet);
   TrainingSetLoadOptions load;
   load.threads = options.threads;
+  load.progress = [&](int done, int total) { progress.update("loading", done, total); };
   const TrainingSet set = loadTrainingSet(setDir, load);
+  progress.clear();
   if (!quiet)
     std::printf("loaded %s: %zu subjects, %d vertices, %zu measurements\n", set.name.c_str(),
                 set.subjects.size(), set.templateMesh.vertexCount(),
                 set.measurementSet.measurements.size());
   const Model model = trainModel(set, options, [&](const std::string& step, int done, int total) {
-    if (!quiet && done == total) std::printf("  %s done\n", step.c_str());
+    progress.update(step, done, total);
+    if (done < total) return;
+    progress.clear(); // stdout says it instead
+    if (!quiet) std::printf("  %s done\n", step.c_str());
   });
   writeModel(out, model);
   if (!quiet) {

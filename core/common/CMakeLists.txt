@@ -1,1 +1,2 @@
-target_sources(mensura_core PRIVATE ChiSquared.cpp InputError.cpp MixedPrecision.cpp ParallelFor.cpp ThreadCpuTime.cpp)
+target_sources(mensura_core PRIVATE ChiSquared.cpp InputError.cpp MixedPrecision.cpp ParallelFor.cpp
+  ThreadCpuTime.cpp ProgressEstimate.cpp)

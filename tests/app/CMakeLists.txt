@@ -7,3 +7,6 @@ mensura_add_test(EvalCommandTest SOURCES EvalCommandTest.cpp)
 add_dependencies(EvalCommandTest mensura-cli)
 mensura_add_test(ManikinsCommandTest SOURCES ManikinsCommandTest.cpp CliRun.h)
 add_dependencies(ManikinsCommandTest mensura-cli)
+mensura_add_test(ProgressLineTest SOURCES ProgressLineTest.cpp ../../app/mensura-cli/ProgressLine.cpp
+                 TIMEOUT 1200)
+add_dependencies(ProgressLineTest mensura-cli)
