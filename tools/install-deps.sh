@@ -7,8 +7,10 @@ build_packages=(cmake ninja-build g++ pkg-config
   qt6-base-dev libqt6opengl6-dev libvtk9-dev libeigen3-dev libopenmesh-dev liblbfgspp-dev zlib1g-dev
   libtinygltf-dev
   libgl1-mesa-dri xvfb xauth librsvg2-bin)
-# The test suite also fuzzes (clang + libFuzzer), builds the .deb and validates it.
-test_packages=(clang libclang-rt-14-dev dpkg-dev file lintian desktop-file-utils appstream)
+# The test suite also fuzzes (clang + libFuzzer), builds the .deb and validates it, and reads
+# exported meshes back with another program (assimp).
+test_packages=(clang libclang-rt-14-dev dpkg-dev file lintian desktop-file-utils appstream
+  assimp-utils)
 
 wanted=("${build_packages[@]}")
 [ "${1:-build}" = test ] && wanted+=("${test_packages[@]}")

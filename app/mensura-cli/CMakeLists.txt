@@ -13,6 +13,8 @@ add_executable(mensura-cli
   EvalCommand.cpp
   SynthCommand.cpp
   ManikinsCommand.cpp
+  ConvertCommand.cpp
+  ExportFlags.cpp
   ProgressLine.cpp
 )
 target_link_libraries(mensura-cli PRIVATE mensura_core mensura_warnings)

@@ -6,6 +6,7 @@
 // analysis, after stage 1 and at the end, the final absolute error; the time and iterations of
 // each stage and the Mahalanobis distance of the result's projection onto the PCA space.
 #include "CommandLine.h"
+#include "ExportFlags.h"
 #include "ProgressLine.h"
 #include "Subcommands.h"
 
@@ -14,7 +15,7 @@
 #include "core/io/CsvTable.h"
 #include "core/io/Json.h"
 #include "core/io/MeasurementTargetsFile.h"
-#include "core/io/MeshFile.h"
+#include "core/io/MeshExport.h"
 #include "core/io/ModelFile.h"
 
 #include <algorithm>
@@ -138,10 +139,15 @@ void printSummary(const Model& model, const PredictionResult& r) {
     if (o.inferred) std::printf(" %9s\n", "inferred");
     else std::printf(" %9.4f\n", o.error());
   }
-  std::printf("(* inferred from the given ones)\nfeature analysis %.1f ms, stage 1 %.1f ms "
+  std::printf("* inferred, not a target: the value follows from the given measurements, so it "
+              "has no error\nfeature analysis %.1f ms, stage 1 %.1f ms "
               "(%d iterations), stage 2 %.1f ms (%d iterations); Mahalanobis distance %.2f\n",
               r.featureAnalysis.milliseconds, r.stage1.milliseconds, r.stage1.iterations,
               r.stage2.milliseconds, r.stage2.iterations, r.mahalanobis);
+}
+
+BodyAxes axesOf(const Model& model) {
+  return {model.measurementSet.up, model.measurementSet.front};
 }
 
 // A file name from a CSV id cell: letters, digits, '-', '_' and '.', else '_'.
@@ -160,7 +166,10 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
   fs::create_directories(dir, error);
   if (error) throw InputError(dir.string(), "cannot be created: " + error.message());
   const std::string format = cl.text("format");
-  if (format != "ply" && format != "obj") throw UsageError("--format must be ply or obj");
+  if (format == "off" || !isWritableMesh("body." + format))
+    throw UsageError("--format must be ply, obj, stl or glb, not '" + format + "'");
+  const ExportOptions exporting = exportOptions(cl);
+  resolveExportSpace(dir, *meshFormatOf("body." + format), exporting); // glTF: metres, +Y
   const auto idColumn = table.findColumn("subjectid");
   const std::size_t rows = table.rowCount();
   // Read every row first, so a bad cell stops the run before any work.
@@ -181,7 +190,7 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
         const std::string name =
             (idColumn ? safeName(table.cell(row, *idColumn)) : "row-" + std::to_string(row + 1)) +
             "." + format;
-        writeMesh(dir / name, {r.vertices, model->faces});
+        exportMesh(dir / name, {r.vertices, model->faces}, axesOf(*model), exporting);
         reports[row] = reportOf(*model, p, r, table.source() + " row " + std::to_string(row + 1));
         reports[row].set("mesh", (dir / name).string());
       } catch (...) {
@@ -217,9 +226,11 @@ int runPredict(int argc, char** argv) {
       .option("csv", "FILE", "instead of --measurements: an ANSUR II style CSV (mm)")
       .option("row", "N", "with --csv: the data row to use, 1 = the first after the header")
       .flag("all", "with --csv: predict every row (needs --out-dir)")
-      .option("out", "BODY", "mesh to write, .obj or .ply")
+      .option("out", "BODY", "mesh to write: .obj, .ply, .stl (binary) or .glb (glTF 2.0)")
       .option("out-dir", "DIR", "with --all: folder for one mesh per row (named by subjectid)")
-      .option("format", "ply|obj", "with --all: mesh format", "ply")
+      .option("format", "ply|obj|stl|glb", "with --all: mesh format", "ply");
+  addExportFlags(cl);
+  cl
       .option("method", "fa|pca|full", "feature analysis only, + stage 1, or + stage 2", "full")
       .option("l", "L", "clamp of the normalised PCA weights, in standard deviations", "3")
       .option("lambda", "X", "weight of the smoothness energy in stage 2, in [0, 1)", "0.1")
@@ -251,9 +262,14 @@ int runPredict(int argc, char** argv) {
   if (fromJson && (cl.given("row") || cl.given("all")))
     throw UsageError("--row and --all go with --csv");
   if (cl.given("all") && !cl.given("out-dir")) throw UsageError("--all needs --out-dir DIR");
-  if (!cl.given("all") && !cl.given("out")) throw UsageError("--out BODY.obj|.ply is required");
-  if (cl.given("out") && !meshFormatOf(cl.text("out")))
-    throw UsageError("--out must end in .obj or .ply, not '" + cl.text("out") + "'");
+  if (!cl.given("all") && !cl.given("out"))
+    throw UsageError("--out BODY.obj|.ply|.stl|.glb is required");
+  if (cl.given("out") && !isWritableMesh(cl.text("out")))
+    throw UsageError(std::string("--out must end in ") + writableMeshExtensions + ", not '" +
+                     cl.text("out") + "'");
+  const ExportOptions exporting = exportOptions(cl);
+  if (cl.given("out")) // before the model loads: glTF is metres and +Y
+    resolveExportSpace(cl.text("out"), *meshFormatOf(cl.text("out")), exporting);
 
   const auto model = std::make_shared<const Model>(readModel(cl.required("model")));
   if (cl.given("all")) return predictAll(cl, model, p);
@@ -277,7 +293,7 @@ int runPredict(int argc, char** argv) {
 
   const PredictionResult r =
       Predictor(model, false).predict(targets, p); // stage 2 factorises on first use
-  writeMesh(cl.text("out"), {r.vertices, model->faces});
+  exportMesh(cl.text("out"), {r.vertices, model->faces}, axesOf(*model), exporting);
   if (cl.given("report")) writeJsonFile(cl.text("report"), reportOf(*model, p, r, source));
   if (!cl.given("quiet")) printSummary(*model, r);
   return 0;

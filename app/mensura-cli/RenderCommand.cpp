@@ -2,6 +2,7 @@
 // xvfb-run -a -s "-screen 0 1280x800x24"). Several meshes and views make a strip: one row per
 // mesh, one column per view, all drawn at the same scale so the bodies can be compared.
 #include "CommandLine.h"
+#include "ExportFlags.h"
 #include "Subcommands.h"
 
 #include "core/common/InputError.h"
@@ -27,21 +28,6 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-Eigen::Vector3d parseAxis(const std::string& text, const std::string& option) {
-  const bool negative = !text.empty() && text[0] == '-';
-  const std::string name = negative ? text.substr(1) : text;
-  Eigen::Vector3d axis;
-  if (name == "x")
-    axis = Eigen::Vector3d::UnitX();
-  else if (name == "y")
-    axis = Eigen::Vector3d::UnitY();
-  else if (name == "z")
-    axis = Eigen::Vector3d::UnitZ();
-  else
-    throw UsageError("--" + option + " must be x, y or z, optionally with a minus sign, not '" +
-                     text + "'");
-  return negative ? Eigen::Vector3d(-axis) : axis;
-}
 
 std::pair<int, int> parseSize(const std::string& text) {
   int w = 0, h = 0;
@@ -96,12 +82,12 @@ int runRender(int argc, char** argv) {
   if (cl.given("overlays") && !set) throw UsageError("--overlays needs --set DIR");
   const Eigen::Vector3d up = set && !cl.given("up")
                                  ? set->measurementSet.up
-                                 : parseAxis(cl.given("up") ? cl.text("up") : "y", "up");
+                                 : signedAxisOption(cl.given("up") ? cl.text("up") : "y", "up");
   Eigen::Vector3d front;
   if (set && !cl.given("front") && !cl.given("up")) {
     front = set->measurementSet.front;
   } else if (cl.given("front")) {
-    front = parseAxis(cl.text("front"), "front");
+    front = signedAxisOption(cl.text("front"), "front");
   } else {
     front = up.cwiseAbs().y() > 0   ? Eigen::Vector3d::UnitZ()
             : up.cwiseAbs().z() > 0 ? Eigen::Vector3d(-Eigen::Vector3d::UnitY())

@@ -18,6 +18,7 @@ int runPredict(int argc, char** argv);
 int runEval(int argc, char** argv);
 int runSynth(int argc, char** argv);
 int runManikins(int argc, char** argv);
+int runConvert(int argc, char** argv);
 #ifdef MENSURA_CLI_HAS_RENDER
 int runRender(int argc, char** argv);
 #endif
@@ -37,6 +38,8 @@ inline constexpr Subcommand subcommands[] = {
      runManikins},
     {"eval", "reproduce the paper's experiments: protocols x methods, JSON/Markdown tables, plots",
      runEval},
+    {"convert", "write a mesh in another format, unit or up axis (.obj .ply .stl .glb)",
+     runConvert},
 #ifdef MENSURA_CLI_HAS_RENDER
     {"render", "render meshes offscreen to a PNG (views side by side; needs an X display)",
      runRender},

@@ -10,3 +10,5 @@ add_dependencies(ManikinsCommandTest mensura-cli)
 mensura_add_test(ProgressLineTest SOURCES ProgressLineTest.cpp ../../app/mensura-cli/ProgressLine.cpp
                  TIMEOUT 1200)
 add_dependencies(ProgressLineTest mensura-cli)
+mensura_add_test(ConvertCommandTest SOURCES ConvertCommandTest.cpp AssimpInfo.h)
+add_dependencies(ConvertCommandTest mensura-cli)

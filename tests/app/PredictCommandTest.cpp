@@ -126,6 +126,50 @@ private slots:
         QVERIFY(list.at(i).get("absError").asNumber() < 0.05);
   }
 
+  // The table says what its * means.
+  void theLegendSaysInferredValuesAreNotTargets() {
+    writeText(file("c2.json"), R"({"units":"mm","values":{"stature":1200}})");
+    const Run run = cli({"predict", "--model", model_, "--measurements", file("c2.json"), "--out",
+                         file("legend.ply")});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QVERIFY2(run.out.contains("* inferred, not a target"), qPrintable(run.out));
+    QVERIFY(run.out.contains("*"));
+  }
+
+  // Exports in other formats, units and axes; the unit in the file; glTF's fixed metres.
+  void exportsInOtherUnitsAndAxes() {
+    writeText(file("c2.json"), R"({"units":"mm","values":{"stature":1200}})");
+    const QStringList base{"predict", "--model", model_, "--measurements", file("c2.json"),
+                           "--quiet"};
+    Run run = cli(base + QStringList{"--out", file("c2.stl"), "--units", "cm", "--up", "z"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const TriangleMesh stl = readMesh(file("c2.stl").toStdString());
+    const double tall = stl.vertices.col(2).maxCoeff() - stl.vertices.col(2).minCoeff();
+    QVERIFY2(std::abs(tall - 120.0) < 0.01, qPrintable(QString::number(tall))); // cm, along z
+    run = cli(base + QStringList{"--out", file("c2.obj"), "--units", "in"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QFile obj(file("c2.obj"));
+    QVERIFY(obj.open(QIODevice::ReadOnly));
+    const QByteArray text = obj.readAll();
+    QVERIFY(text.contains("\n# units: in\n# up: +y\n"));
+    QCOMPARE(text.count("\nvn "), 62);
+    run = cli(base + QStringList{"--out", file("c2.glb")});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QVERIFY(QFile(file("c2.glb")).size() > 62 * 36);
+    checkOneLineError(cli(base + QStringList{"--out", file("mm.glb"), "--units", "mm"}),
+                      file("mm.glb"), "glTF is always in metres with +Y up");
+    QVERIFY(!QFile::exists(file("mm.glb")));
+    const Run badUnit = cli(base + QStringList{"--out", file("x.ply"), "--units", "yd"});
+    QCOMPARE(badUnit.exitCode, 2);
+    QVERIFY2(badUnit.err.contains("--units must be mm, cm, m or in"), qPrintable(badUnit.err));
+    // Every row of a CSV as glTF.
+    writeText(file("two.csv"), "subjectid,stature\na,1150\nb,1250\n");
+    run = cli({"predict", "--model", model_, "--csv", file("two.csv"), "--all", "--out-dir",
+               file("glbs"), "--format", "glb", "--quiet"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QVERIFY(QFile::exists(file("glbs/a.glb")) && QFile::exists(file("glbs/b.glb")));
+  }
+
   void badTolerancesAreUsageErrors() {
     writeText(file("c3.json"), R"({"units":"mm","values":{"stature":1200}})");
     const QStringList base{"predict", "--model", model_, "--measurements", file("c3.json"),
