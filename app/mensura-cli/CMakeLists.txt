@@ -14,6 +14,7 @@ add_executable(mensura-cli
   SynthCommand.cpp
   ManikinsCommand.cpp
   ConvertCommand.cpp
+  MeasurementsCommand.cpp
   ExportFlags.cpp
   ProgressLine.cpp
 )

@@ -19,6 +19,7 @@ int runEval(int argc, char** argv);
 int runSynth(int argc, char** argv);
 int runManikins(int argc, char** argv);
 int runConvert(int argc, char** argv);
+int runMeasurements(int argc, char** argv);
 #ifdef MENSURA_CLI_HAS_RENDER
 int runRender(int argc, char** argv);
 #endif
@@ -38,6 +39,8 @@ inline constexpr Subcommand subcommands[] = {
      runManikins},
     {"eval", "reproduce the paper's experiments: protocols x methods, JSON/Markdown tables, plots",
      runEval},
+    {"measurements", "list the measurements (name, label, kind, ANSUR II column, ISO names)",
+     runMeasurements},
     {"convert", "write a mesh in another format, unit or up axis (.obj .ply .stl .glb)",
      runConvert},
 #ifdef MENSURA_CLI_HAS_RENDER

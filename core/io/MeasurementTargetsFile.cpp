@@ -39,6 +39,14 @@ std::string implausibility(double mm, int i, const MeasurementStatistics* statis
 
 } // namespace
 
+std::vector<int> measurementsNamed(const std::string& name, const MeasurementSet& set) {
+  if (const int i = set.indexOf(name); i >= 0) return {i};
+  std::vector<int> indices;
+  for (const BodyMeasurementInfo* info : findByIsoName(name))
+    if (const int i = set.indexOf(info->name); i >= 0) indices.push_back(i);
+  return indices;
+}
+
 Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& set,
                                 const MeasurementStatistics* statistics) {
   const JsonNode root = doc.root();
@@ -48,15 +56,24 @@ Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& s
   const JsonNode values = root.get("values");
   if (values.type() != JsonValue::Type::Object) values.fail("must be an object of name: value");
   Targets targets(set.measurements.size());
+  std::vector<std::string> givenAs(set.measurements.size()); // the key that set each target
   for (const auto& [name, node] : values.members()) {
-    const int i = set.indexOf(name);
-    if (i < 0)
-      node.fail("is not a measurement of this model; valid names: " + validNames(set));
+    const std::vector<int> indices = measurementsNamed(name, set);
+    if (indices.empty())
+      node.fail("is not a measurement of this model; valid names: " + validNames(set) +
+                " (or their ISO 8559-1 / ISO 7250-1 names, see mensura-cli measurements)");
     if (node.type() != JsonValue::Type::Number)
       node.fail("must be a number (in " + units + "), not " + toString(node.type()));
     const double mm = node.asNumber() * toMm;
-    if (const std::string why = implausibility(mm, i, statistics); !why.empty()) node.fail(why);
-    targets[std::size_t(i)] = mm;
+    for (const int i : indices) {
+      if (const std::string why = implausibility(mm, i, statistics); !why.empty()) node.fail(why);
+      const auto at = std::size_t(i);
+      if (!givenAs[at].empty())
+        node.fail("sets " + set.measurements[at].name + ", which \"" + givenAs[at] +
+                  "\" set already");
+      givenAs[at] = name;
+      targets[at] = mm;
+    }
   }
   return targets;
 }

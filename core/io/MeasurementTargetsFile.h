@@ -4,7 +4,9 @@
 //   {"units": "mm", "values": {"stature": 1755, "chest_circumference": 1010}}
 //
 // "units" is one of "mm", "cm", "m", "in" (values are converted to mm); "values" names any
-// subset of the model's measurements, the rest are inferred. Or from one row of an ANSUR II
+// subset of the model's measurements, the rest are inferred. A name may also be the ISO 8559-1
+// or ISO 7250-1 term of a catalogue measurement, in any case and spacing ("hip girth",
+// "Inside-leg length"); a term for both sides ("foot length") sets both. Or from one row of an ANSUR II
 // style CSV (mm), through each measurement's ANSUR column (MeasurementDefinition::ansurColumn,
 // else the catalogue's in core/population/BodyMeasurements.h); a blank cell leaves it unset.
 //
@@ -22,6 +24,10 @@
 #include <filesystem>
 
 namespace mensura {
+
+// The measurements of `set` that a targets file's key names: the measurement of that name, or
+// those the ISO term or alias names (core/population/BodyMeasurements.h). Empty: none.
+std::vector<int> measurementsNamed(const std::string& name, const MeasurementSet& set);
 
 // The largest value accepted for any body measurement, in mm.
 inline constexpr double maxBodyMeasurementMm = 3000.0;

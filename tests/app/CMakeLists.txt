@@ -12,3 +12,5 @@ mensura_add_test(ProgressLineTest SOURCES ProgressLineTest.cpp ../../app/mensura
 add_dependencies(ProgressLineTest mensura-cli)
 mensura_add_test(ConvertCommandTest SOURCES ConvertCommandTest.cpp AssimpInfo.h)
 add_dependencies(ConvertCommandTest mensura-cli)
+mensura_add_test(MeasurementsCommandTest SOURCES MeasurementsCommandTest.cpp)
+add_dependencies(MeasurementsCommandTest mensura-cli)

@@ -1,0 +1,92 @@
+// Targets files: measurement names, and the ISO 8559-1 / ISO 7250-1 names of the catalogue in
+// any case and spacing, converted to mm; a term for both sides sets both; the same measurement
+// given twice, under two names, is refused with the line.
+#include "core/io/MeasurementTargetsFile.h"
+
+#include "core/common/InputError.h"
+
+#include <QtTest>
+
+using namespace mensura;
+
+namespace {
+
+MeasurementSet namesOnly(std::initializer_list<const char*> names) {
+  MeasurementSet set;
+  for (const char* name : names) {
+    MeasurementDefinition m;
+    m.name = name;
+    set.measurements.push_back(m);
+  }
+  return set;
+}
+
+Targets parse(const std::string& text, const MeasurementSet& set) {
+  return parseMeasurementTargets(parseJson(text, "t.json"), set);
+}
+
+} // namespace
+
+class MeasurementTargetsFileTest : public QObject {
+  Q_OBJECT
+  const MeasurementSet set_ = namesOnly({"stature", "crotch_height", "foot_length_left",
+                                         "foot_length_right", "buttock_circumference"});
+
+private slots:
+  void readsNamesInTheGivenUnit() {
+    const Targets t = parse(R"({"units": "cm", "values": {"stature": 175.5}})", set_);
+    QCOMPARE(t.size(), std::size_t{5});
+    QCOMPARE(t[0].value(), 1755.0);
+    QVERIFY(!t[1] && !t[4]);
+  }
+
+  void acceptsIsoNamesInAnyCaseAndSpacing() {
+    const Targets t = parse(R"({"units": "mm", "values": {"Hip girth": 1000,
+                               "inside-leg length": 790, "BODY_HEIGHT": 1700}})",
+                            set_);
+    QCOMPARE(t[4].value(), 1000.0); // ISO 8559-1 hip girth = buttock circumference
+    QCOMPARE(t[1].value(), 790.0);  // inside leg length = crotch height
+    QCOMPARE(t[0].value(), 1700.0);
+    // ISO 7250-1's term for the crotch height too.
+    QCOMPARE(parse(R"({"units": "mm", "values": {"crotch height": 800}})", set_)[1].value(), 800.0);
+  }
+
+  void aTermForBothSidesSetsBoth() {
+    const Targets t = parse(R"({"units": "mm", "values": {"foot length": 265}})", set_);
+    QCOMPARE(t[2].value(), 265.0);
+    QCOMPARE(t[3].value(), 265.0);
+  }
+
+  void refusesAMeasurementGivenTwice() {
+    try {
+      parse("{\"units\": \"mm\",\n \"values\": {\"buttock_circumference\": 1000,\n"
+            " \"hip girth\": 990}}",
+            set_);
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      const QString message = e.what();
+      QVERIFY2(message.contains("t.json") && message.contains("buttock_circumference") &&
+                   message.contains("set already"),
+               qPrintable(message));
+      QCOMPARE(e.line().value_or(-1), 3L);
+    }
+  }
+
+  void unknownNamesPointToTheCatalogue() {
+    try {
+      parse(R"({"units": "mm", "values": {"shoe size": 42}})", set_);
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      const QString message = e.what();
+      QVERIFY2(message.contains("valid names: stature, crotch_height") &&
+                   message.contains("mensura-cli measurements"),
+               qPrintable(message));
+    }
+    // An ISO term of a measurement this model does not have is unknown here too.
+    QVERIFY_THROWS_EXCEPTION(InputError,
+                             parse(R"({"units": "mm", "values": {"neck girth": 380}})", set_));
+  }
+};
+
+QTEST_APPLESS_MAIN(MeasurementTargetsFileTest)
+#include "MeasurementTargetsFileTest.moc"
