@@ -34,6 +34,10 @@ constexpr Suite suites[] = {
 } // namespace
 
 int runBench(int argc, char** argv) {
+  if (argc >= 1 && std::string(argv[0]) == "--version") {
+    std::cout << versionLine();
+    return 0;
+  }
   std::string names;
   for (const Suite& s : suites) names += std::string(names.empty() ? "" : "|") + s.name;
   if (argc < 2 || std::string(argv[0]) != "--suite") {

@@ -7,6 +7,8 @@
 
 namespace mensura::cli {
 
+std::string versionLine() { return "mensura-cli " MENSURA_VERSION "\n"; }
+
 CommandLine::CommandLine(std::string command, std::string summary)
     : command_(std::move(command)), summary_(std::move(summary)) {}
 
@@ -33,6 +35,10 @@ bool CommandLine::parse(int argc, char** argv) {
     std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
       std::cout << help();
+      return false;
+    }
+    if (arg == "--version") {
+      std::cout << versionLine();
       return false;
     }
     if (arg.rfind("--", 0) != 0)
@@ -105,7 +111,8 @@ std::string CommandLine::help() const {
     if (s.defaultValue) out << " (default: " << *s.defaultValue << ")";
     out << "\n";
   }
-  out << "  --help                      show this help\n";
+  out << "  --version                   print the version\n"
+         "  --help                      show this help\n";
   return out.str();
 }
 

@@ -16,6 +16,9 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+// "mensura-cli <version>": what --version prints, at the top level and after any subcommand.
+std::string versionLine();
+
 class CommandLine {
 public:
   // command: in, e.g. "mensura-cli measure"; summary: in, one line for --help
@@ -27,7 +30,8 @@ public:
   // --name, no value.
   CommandLine& flag(const std::string& name, const std::string& help);
 
-  // Returns false when --help was given (the help text is then printed to stdout).
+  // Returns false when --help or --version was given (the help text or the version is then
+  // printed to stdout).
   // Throws UsageError for anything it does not understand.
   bool parse(int argc, char** argv);
 

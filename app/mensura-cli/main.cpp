@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "--version") {
-    std::cout << "mensura-cli " << MENSURA_VERSION << "\n";
+    std::cout << cli::versionLine();
     return 0;
   }
   for (const cli::Subcommand& c : cli::subcommands) {
