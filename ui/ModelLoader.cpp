@@ -4,6 +4,7 @@
 #include "core/io/ModelFile.h"
 #include "core/io/TrainingSetFile.h"
 #include "core/model/Training.h"
+#include "core/population/BodySize.h"
 #include "core/population/makehuman/MakeHumanImporter.h"
 #include "ui/BuiltInPopulation.h"
 
@@ -137,6 +138,7 @@ void ModelLoader::run(ModelSource source, QString cache, CancellationToken cance
         options.progress = subjects;
         options.cancel = cancel;
         set = loadTrainingSet(source.path.toStdString(), options);
+        requirePlausibleBodySizes(source.path.toStdString(), set); // metres declared as mm
       }
       cancel.throwIfCancelled();
       const TrainingProgress training = [&](const std::string& step, int done, int total) {

@@ -12,6 +12,7 @@
 #include "core/io/TrainingSetFile.h"
 #include "core/measure/Circumference.h"
 #include "core/measure/Measurer.h"
+#include "core/population/BodySize.h"
 
 #include <charconv>
 #include <cmath>
@@ -56,8 +57,11 @@ std::vector<Row> measureWithSet(const std::string& setDir, const std::string& me
   TrainingSetLoadOptions options;
   options.loadSubjects = false;
   const TrainingSet set = loadTrainingSet(setDir, options);
+  requirePlausibleBodySize(setDir, "the template", set.templateMesh.vertices,
+                           set.measurementSet.up);
   const TriangleMesh mesh = readMesh(meshFile);
   requireTemplateTopology(meshFile, mesh, set.templateMesh, "the template of " + setDir);
+  requirePlausibleBodySize(meshFile, "the mesh", mesh.vertices, set.measurementSet.up);
   const Measurer measurer(set.templateMesh.faces, set.measurementSet);
   const Eigen::VectorXd values = measurer.measureAll(mesh.vertices);
   std::vector<Row> rows;

@@ -7,6 +7,7 @@
 #include "core/io/ModelFile.h"
 #include "core/io/TrainingSetFile.h"
 #include "core/model/Training.h"
+#include "core/population/BodySize.h"
 
 #include <chrono>
 #include <cstdio>
@@ -43,6 +44,7 @@ int runTrain(int argc, char** argv) {
   load.progress = [&](int done, int total) { progress.update("loading", done, total); };
   const TrainingSet set = loadTrainingSet(setDir, load);
   progress.clear();
+  requirePlausibleBodySizes(setDir, set);
   if (!quiet)
     std::printf("loaded %s: %zu subjects, %d vertices, %zu measurements\n", set.name.c_str(),
                 set.subjects.size(), set.templateMesh.vertexCount(),

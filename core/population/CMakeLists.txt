@@ -1,5 +1,5 @@
 target_sources(mensura_core PRIVATE BodyMeasurements.cpp AnsurStatistics.cpp AnsurPercentiles.cpp
-  BuiltInPopulation.cpp)
+  BuiltInPopulation.cpp BodySize.cpp)
 target_sources(mensura_core PRIVATE
   makehuman/MorphTarget.cpp makehuman/MacroWeights.cpp makehuman/Random.cpp
   makehuman/BaseMesh.cpp makehuman/MorphModel.cpp makehuman/Hm08Landmarks.cpp

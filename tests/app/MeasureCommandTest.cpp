@@ -161,6 +161,15 @@ private slots:
                       other + ": has 63 vertices, the template (the template of " + setDir +
                           ") has 62");
 
+    // The set's own mesh left in metres: refused, saying so and how to fix it.
+    const QString metres = dir.filePath("metres.ply");
+    TriangleMesh small = readMesh((setDir + "/subjects/c2.ply").toStdString());
+    small.vertices /= 1000.0;
+    writeMesh(metres.toStdString(), small);
+    checkOneLineError(cli({"--set", setDir, "--mesh", metres}), 1,
+                      metres + ": the mesh is 1.2 mm tall along the set's up axis");
+    QVERIFY(cli({"--set", setDir, "--mesh", metres}).err.contains("look like metres (1200 mm)"));
+
     checkOneLineError(cli({"--set", setDir, "--mesh", dir.filePath("absent.ply")}), 1,
                       dir.filePath("absent.ply") + ": file not found");
     checkOneLineError(cli({"--set", dir.filePath("no-set"), "--mesh", other}), 1,
