@@ -3,7 +3,6 @@ cmake_minimum_required(VERSION 3.25)
 # The one place the version is set; binaries, the .deb and the man pages read it from here.
 project(Mensura VERSION 0.1.0
   DESCRIPTION "Realistic 3D human bodies from anthropometric measurements"
-  HOMEPAGE_URL "https://example.invalid/mensura"
   LANGUAGES C CXX) # C is needed: VTK's config probes MPI::MPI_C.
 
 set(CMAKE_CXX_STANDARD 20)

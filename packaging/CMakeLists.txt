@@ -5,10 +5,20 @@ set(MENSURA_APP_ID org.mensura.Mensura)
 set(MENSURA_DATE 2026-12-13)
 set(gen "${CMAKE_CURRENT_BINARY_DIR}")
 
-# Desktop integration.
+# Where the project is published. Empty (the default): the package and the AppStream data name
+# no homepage and show no screenshot, rather than a placeholder address.
+set(MENSURA_HOMEPAGE_URL "" CACHE STRING "The project's public homepage (https), or empty")
+set(MENSURA_SCREENSHOT_URL "" CACHE STRING
+    "Public https URL of docs/images/designer.png for AppStream <screenshots>, or empty")
+
+# Desktop integration: the entry, AppStream metainfo, the MIME types of designs and models.
 install(FILES ${MENSURA_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-configure_file(${MENSURA_APP_ID}.metainfo.xml "${gen}/${MENSURA_APP_ID}.metainfo.xml" @ONLY)
+set(MENSURA_METAINFO_IN "${CMAKE_CURRENT_SOURCE_DIR}/${MENSURA_APP_ID}.metainfo.xml")
+set(MENSURA_METAINFO_OUT "${gen}/${MENSURA_APP_ID}.metainfo.xml")
+include(Metainfo.cmake)
 install(FILES "${gen}/${MENSURA_APP_ID}.metainfo.xml" DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+install(FILES ${MENSURA_APP_ID}.mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
+        RENAME ${MENSURA_APP_ID}.xml)
 
 # Icons: the SVG is the source; PNG sizes are rendered from it at build time.
 find_program(RSVG_CONVERT rsvg-convert REQUIRED)
@@ -30,7 +40,7 @@ configure_file(man/mensura.1.in "${gen}/man/mensura.1" @ONLY)
 add_custom_command(OUTPUT "${gen}/man/mensura-cli.1"
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/man/mensura-cli-manpage.sh" $<TARGET_FILE:mensura-cli>
           ${PROJECT_VERSION} ${MENSURA_DATE} "${gen}/man/mensura-cli.1"
-  DEPENDS mensura-cli man/mensura-cli-manpage.sh VERBATIM)
+  DEPENDS mensura-cli man/mensura-cli-manpage.sh cli-help.sh VERBATIM)
 set(man_gz)
 foreach(page mensura mensura-cli)
   add_custom_command(OUTPUT "${gen}/man/${page}.1.gz"
@@ -40,6 +50,15 @@ foreach(page mensura mensura-cli)
 endforeach()
 install(FILES ${man_gz} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
+# Bash completion of mensura-cli, made from its --help texts like its man page.
+add_custom_command(OUTPUT "${gen}/completion/mensura-cli"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${gen}/completion"
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/mensura-cli-completion.sh" $<TARGET_FILE:mensura-cli>
+          "${gen}/completion/mensura-cli"
+  DEPENDS mensura-cli mensura-cli-completion.sh cli-help.sh VERBATIM)
+install(FILES "${gen}/completion/mensura-cli"
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+
 # Debian documentation files: copyright and a gzipped changelog.
 configure_file(changelog.in "${gen}/changelog" @ONLY)
 add_custom_command(OUTPUT "${gen}/changelog.gz"
@@ -47,12 +66,16 @@ add_custom_command(OUTPUT "${gen}/changelog.gz"
 # Debian wants them in /usr/share/doc/<package> (CMAKE_INSTALL_DOCDIR would say "Mensura").
 install(FILES copyright "${gen}/changelog.gz" DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/mensura)
 
-add_custom_target(mensura_packaging_files ALL DEPENDS ${icon_pngs} ${man_gz} "${gen}/changelog.gz")
+add_custom_target(mensura_packaging_files ALL DEPENDS ${icon_pngs} ${man_gz} "${gen}/changelog.gz"
+                  "${gen}/completion/mensura-cli")
 
 # CPack.
 set(CPACK_PACKAGE_NAME mensura)
 set(CPACK_PACKAGE_VENDOR "The Mensura developers")
 set(CPACK_PACKAGE_CONTACT "The Mensura developers <mensura@example.org>")
+if(MENSURA_HOMEPAGE_URL)
+  set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${MENSURA_HOMEPAGE_URL}")
+endif()
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "realistic 3D human bodies from anthropometric measurements")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")

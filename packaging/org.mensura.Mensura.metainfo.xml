@@ -5,7 +5,7 @@
   <project_license>MIT</project_license>
   <name>Mensura</name>
   <summary>Realistic 3D human bodies from anthropometric measurements</summary>
-  <developer_name>The Mensura developers</developer_name>
+  <developer_name>The Mensura developers</developer_name>@MENSURA_METAINFO_URL@
   <description>
     <p>
       Mensura turns anthropometric measurements (stature, chest, waist, hip, limb lengths,
@@ -23,11 +23,12 @@
       <li>Measurement sliders with undo and redo, in millimetres, centimetres or inches</li>
       <li>Signed-distance colour maps and per-measurement error overlays on the body</li>
       <li>A built-in population, so it works with nothing to download</li>
-      <li>Import of registered scans and of MakeHuman bodies; export to OBJ and PLY</li>
+      <li>Import of registered scans and of MakeHuman bodies; export to glTF, STL, OBJ and PLY
+        in millimetres, centimetres, metres or inches, Y or Z up</li>
       <li>A command-line tool for batch prediction and evaluation</li>
     </ul>
   </description>
-  <launchable type="desktop-id">org.mensura.Mensura.desktop</launchable>
+  <launchable type="desktop-id">org.mensura.Mensura.desktop</launchable>@MENSURA_METAINFO_SCREENSHOTS@
   <categories>
     <category>Graphics</category>
     <category>Engineering</category>
@@ -40,6 +41,8 @@
   <provides>
     <binary>mensura</binary>
     <binary>mensura-cli</binary>
+    <mediatype>application/x-mensura-design</mediatype>
+    <mediatype>application/x-mensura-model</mediatype>
   </provides>
   <content_rating type="oars-1.1"/>
   <releases>

@@ -76,6 +76,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(app)
+add_subdirectory(packaging)
 if(MENSURA_BUILD_GUI)
   add_subdirectory(render)
   add_subdirectory(ui)

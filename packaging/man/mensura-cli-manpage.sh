@@ -1,20 +1,21 @@
 #!/usr/bin/env bash
-# Writes the mensura-cli(1) man page from the program's own --help texts, so that the page
-# lists every subcommand and option with its default and can never drift from the code.
+# Writes the mensura-cli(1) man page from the program's own --help texts (read by
+# packaging/cli-help.sh, as the bash completion is), so that the page lists every subcommand and
+# option with its default and can never drift from the code.
 # Usage: mensura-cli-manpage.sh MENSURA_CLI VERSION DATE OUT.1
 set -euo pipefail
 cli=$1 version=$2 date=$3 out=$4
 
+source "$(dirname "$0")/../cli-help.sh"
+
 escape() { sed -e 's/\\/\\e/g' -e 's/^\./\\\&./' -e "s/^'/\\\\\\&'/" -e 's/-/\\-/g'; }
 
-# One ".TP" entry per "  --name VALUE   help" line of a CommandLine help text.
+# One ".TP" entry per option of a CommandLine help text.
 options_to_troff() {
-  while IFS= read -r line; do
-    if [[ $line =~ ^\ \ (--[a-z0-9-]+)(\ [A-Za-z0-9_,.|/-]+)?\ {2,}(.*)$ ]]; then
-      printf '.TP\n\\fB%s\\fR' "$(printf '%s' "${BASH_REMATCH[1]}" | escape)"
-      [ -n "${BASH_REMATCH[2]}" ] && printf ' \\fI%s\\fR' "$(printf '%s' "${BASH_REMATCH[2]# }" | escape)"
-      printf '\n%s\n' "$(printf '%s' "${BASH_REMATCH[3]}" | escape)"
-    fi
+  cli_options | while IFS=$'\x1f' read -r name value help; do
+    printf '.TP\n\\fB%s\\fR' "$(printf '%s' "$name" | escape)"
+    [ -n "$value" ] && printf ' \\fI%s\\fR' "$(printf '%s' "$value" | escape)"
+    printf '\n%s\n' "$(printf '%s' "$help" | escape)"
   done
 }
 
@@ -39,7 +40,7 @@ All lengths are in millimetres. On bad input it prints one line naming the file 
 and exits with a non-zero status.
 .SH COMMANDS
 HEAD
-  "$cli" --help | sed -n '/^Commands:/,/^$/p' | sed '1d;/^$/d' | while read -r name summary; do
+  cli_commands "$cli" | while read -r name summary; do
     printf '.SS %s\n%s\n' "$(printf '%s' "$name" | escape)" "$(printf '%s' "$summary" | escape)"
     "$cli" "$name" --help 2>/dev/null | options_to_troff || true
   done
