@@ -8,13 +8,17 @@ add_library(mensura_ui STATIC
   DesignFiles.cpp
   DesignSession.cpp
   DisplayValue.cpp
+  DropOpener.cpp
   ErrorTable.cpp
+  ExportDialog.cpp
   Icons.cpp
   LatencyProbe.cpp
+  LoadingPanel.cpp
   ManikinDialog.cpp
   MainWindow.cpp
   MeasurementPanel.cpp
   ModelLoader.cpp
+  OpenTarget.cpp
   ParametersPanel.cpp
   PopulationChoice.cpp
   PredictionWorker.cpp

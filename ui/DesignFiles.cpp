@@ -5,7 +5,8 @@
 #include "core/io/CsvTable.h"
 #include "core/io/Json.h"
 #include "core/io/MeasurementTargetsFile.h"
-#include "core/io/MeshFile.h"
+#include "core/io/MeshExport.h"
+#include "ui/ExportDialog.h"
 #include "ui/Report.h"
 #include "ui/Viewport.h"
 
@@ -112,14 +113,15 @@ bool DesignFiles::importMeasurements(const QString& csvFile, int row) {
   return true;
 }
 
-bool DesignFiles::exportBody(const QString& file, bool withColours) {
+bool DesignFiles::exportBody(const QString& file, bool withColours,
+                             const ExportOptions& options) {
   if (!session_.shape()) {
     emit failed(tr("Nothing to export"), tr("There is no body yet."));
     return false;
   }
   if (!tryReport(tr("Could not export the body"), [&] {
         const TriangleMesh mesh{*session_.shape(), session_.model().faces};
-        MeshWriteOptions options;
+        ExportOptions exporting = options;
         VertexColors colours;
         if (withColours) {
           const std::vector<render::Rgb> rgb = viewport_.scene().vertexColours();
@@ -127,9 +129,10 @@ bool DesignFiles::exportBody(const QString& file, bool withColours) {
           for (std::size_t i = 0; i < rgb.size(); ++i)
             for (int k = 0; k < 3; ++k)
               colours(Eigen::Index(i), k) = rgb[i][std::size_t(k)];
-          options.colors = &colours;
+          exporting.colors = &colours;
         }
-        writeMesh(file.toStdString(), mesh, options);
+        const MeasurementSet& set = session_.model().measurementSet;
+        exportMesh(file.toStdString(), mesh, {set.up, set.front}, exporting);
       }))
     return false;
   emit status(tr("Exported %1").arg(file));
@@ -199,10 +202,15 @@ void DesignFiles::askImportMeasurements() {
 }
 
 void DesignFiles::askExportBody(bool withColours) {
-  const QString f = QFileDialog::getSaveFileName(
-      &window_, withColours ? tr("Export the body with the colour map") : tr("Export the body"),
-      "body.ply", tr("Meshes (*.ply *.obj)"));
-  if (!f.isEmpty()) exportBody(f, withColours);
+  const QString setUp =
+      session_.hasModel()
+          ? QString::fromStdString(upAxisName(
+                {session_.model().measurementSet.up, session_.model().measurementSet.front},
+                ExportUp::AsIs))
+          : QString("+y");
+  const bool coloursShown = viewport_.scene().hasColourMap();
+  if (const auto c = ExportDialog::ask(&window_, coloursShown, withColours, setUp))
+    exportBody(c->file, c->colours, c->options);
 }
 
 void DesignFiles::askExportReport() {

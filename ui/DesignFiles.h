@@ -6,6 +6,7 @@
 // window shows a dialog or writes stderr); successes are announced by status(). The ask*
 // functions show the file dialog first and do nothing when it is cancelled.
 
+#include "core/io/MeshExport.h"
 #include "ui/DesignSession.h"
 
 #include <QObject>
@@ -33,7 +34,8 @@ public:
   bool openDesign(const QString& file);
   bool saveDesign(const QString& file);
   bool importMeasurements(const QString& csvFile, int row); // row: 0-based data row
-  bool exportBody(const QString& file, bool withColours);
+  // file: .glb, .stl, .obj or .ply; options: unit, up axis, normals (core/io/MeshExport.h).
+  bool exportBody(const QString& file, bool withColours, const ExportOptions& options = {});
   bool exportReport(const QString& file); // .csv or .json
   bool saveScreenshot(const QString& file);
   bool saveWindowScreenshot(const QString& file);

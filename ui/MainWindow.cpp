@@ -4,10 +4,13 @@
 #include "ui/BuiltInPopulation.h"
 #include "ui/BodyView.h"
 #include "ui/DesignFiles.h"
+#include "ui/DropOpener.h"
 #include "ui/ErrorTable.h"
 #include "ui/Icons.h"
+#include "ui/LoadingPanel.h"
 #include "ui/ManikinDialog.h"
 #include "ui/MeasurementPanel.h"
+#include "ui/OpenTarget.h"
 #include "ui/ParametersPanel.h"
 #include "ui/PopulationChoice.h"
 #include "ui/Presets.h"
@@ -39,6 +42,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <utility>
 
 namespace mensura::ui {
 
@@ -80,10 +84,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   cancelLoad_->setToolTip(tr("Stop opening the population; the current one stays"));
   cancelLoad_->hide();
   statusBar()->addPermanentWidget(cancelLoad_);
+  loading_ = new LoadingPanel(viewport_);
+  new DropOpener(this, [this](const QString& path) { openPath(path); });
   connect(cancelLoad_, &QPushButton::clicked, this, [this] {
     loader_.cancel();
     cancelLoad_->hide();
     progress_->hide();
+    loading_->end();
+    pendingDesign_.clear();
     statusText_->setText(tr("Opening cancelled"));
   });
 
@@ -95,6 +103,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     progress_->setRange(0, std::max(total, 1));
     progress_->setValue(done);
     cancelLoad_->show();
+    loading_->progress(step, done, total);
   });
   connect(&loader_, &ModelLoader::loaded, this, &MainWindow::onModelLoaded);
   connect(&loader_, &ModelLoader::failed, this, &MainWindow::onModelFailed);
@@ -520,9 +529,42 @@ ManikinDialog* MainWindow::showManikinDialog() {
   return manikins_;
 }
 
+bool MainWindow::openPath(const QString& path) {
+  const OpenTarget target = classifyOpenTarget(path);
+  switch (target.kind) {
+  case OpenKind::TrainingSet:
+    openModelSource({ModelSource::Kind::TrainingSet, target.path});
+    return true;
+  case OpenKind::Model:
+    openModelSource({ModelSource::Kind::ModelFile, target.path});
+    return true;
+  case OpenKind::Design:
+    if (loader_.busy()) { // dropped with its set, or while the built-in one loads
+      pendingDesign_ = target.path;
+      return true;
+    }
+    return files_->openDesign(target.path);
+  case OpenKind::ReferenceMesh:
+    return body_->loadReference(target.path);
+  case OpenKind::Unknown:
+    break;
+  }
+  reportError(tr("Cannot open"), tr("%1: not a design, a model, a training-set folder or a mesh")
+                                     .arg(QDir::toNativeSeparators(path)));
+  return false;
+}
+
 void MainWindow::openModelSource(const ModelSource& source) {
   source_ = source;
   statusText_->setText(tr("Opening %1").arg(source.describe()));
+  const bool firstBuiltIn = source.kind == ModelSource::Kind::BuiltIn &&
+                            !QFileInfo::exists(loader_.cacheFile(source));
+  loading_->begin(firstBuiltIn ? tr("Preparing the built-in population")
+                               : tr("Opening %1").arg(source.describe()),
+                  firstBuiltIn ? tr("The first start generates the built-in bodies and learns "
+                                    "their shape model, which takes a minute or two. The model "
+                                    "is cached: later starts open at once.")
+                               : QString());
   loader_.load(source);
   if (source.kind == ModelSource::Kind::TrainingSet) addRecent("set", source.path);
   if (source.kind == ModelSource::Kind::ModelFile) addRecent("model", source.path);
@@ -531,6 +573,7 @@ void MainWindow::openModelSource(const ModelSource& source) {
 void MainWindow::onModelLoaded(std::shared_ptr<const LoadedModel> model, bool fromCache) {
   progress_->hide();
   cancelLoad_->hide();
+  loading_->end();
   session_.setPopulationSex(source_ ? source_->ansurGroup() : AnsurGroup::Mixed);
   session_.setModel(*model);
   // The population control shows a built-in population's sex, else the source by name.
@@ -549,12 +592,15 @@ void MainWindow::onModelLoaded(std::shared_ptr<const LoadedModel> model, bool fr
   statusText_->setText(fromCache ? tr("Opened %1 (cached model)").arg(model->source)
                                  : tr("Opened %1").arg(model->source));
   emit modelReady();
+  if (!pendingDesign_.isEmpty()) files_->openDesign(std::exchange(pendingDesign_, QString()));
   if (recovery_) recovery_->sessionReady();
 }
 
 void MainWindow::onModelFailed(const QString& message) {
   progress_->hide();
   cancelLoad_->hide();
+  loading_->end();
+  pendingDesign_.clear();
   pendingPreset_.reset();
   statusText_->setText(tr("No model"));
   reportError(tr("Could not open the training set"), message);

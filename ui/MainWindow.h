@@ -30,6 +30,7 @@ class Automation;
 class BodyView;
 class DesignFiles;
 class ErrorTable;
+class LoadingPanel;
 class MeasurementPanel;
 class ParametersPanel;
 class SessionRecovery;
@@ -52,12 +53,16 @@ public:
   ParametersPanel* parametersPanel() const { return parameters_; }
   BodyView& bodyView() { return *body_; }
   DesignFiles& files() { return *files_; }
+  LoadingPanel* loadingPanel() const { return loading_; }
 
   // Opens the startup model and lets Automation do what the options ask. An interactive start
   // without --set or --model opens the remembered population, or asks on the first start.
   void start(const StartupOptions& options);
   void openModelSource(const ModelSource& source);
   const std::optional<ModelSource>& modelSource() const { return source_; } // the last opened
+  // A set folder, model, design or reference mesh, told apart by ui/OpenTarget (drops onto the
+  // window). A design given while a model loads opens once it has loaded.
+  bool openPath(const QString& path);
 
   // The population dialog (File menu, first start): opens and remembers what is chosen.
   void choosePopulation();
@@ -105,6 +110,8 @@ private:
   BodyView* body_ = nullptr;
   DesignFiles* files_ = nullptr;
   Automation* automation_ = nullptr;
+  LoadingPanel* loading_ = nullptr;
+  QString pendingDesign_; // opened when the model that is loading is ready
   std::unique_ptr<SessionRecovery> recovery_;
 
   QLabel* statusText_ = nullptr;

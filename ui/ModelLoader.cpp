@@ -119,10 +119,14 @@ void ModelLoader::run(ModelSource source, QString cache, CancellationToken cance
     }
     if (!model) {
       TrainingSet set;
+      const QString subjectsStep = source.kind == ModelSource::Kind::BuiltIn
+                                       ? tr("Generating the built-in bodies")
+                                       : tr("Loading the training bodies");
       const LoadProgress subjects = [&](int done, int total) {
-        emit progress(tr("Loading the training bodies"), done, total);
+        emit progress(subjectsStep, done, total);
       };
       if (source.kind == ModelSource::Kind::BuiltIn) {
+        emit progress(tr("Meshing the body template"), 0, 0); // before the first body
         set = builtInPopulation(source.sex, subjects, cancel);
       } else if (source.kind == ModelSource::Kind::MakeHuman) {
         makehuman::MakeHumanImportOptions options;

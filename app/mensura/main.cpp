@@ -3,6 +3,7 @@
 #include "ui/Automation.h"
 #include "ui/BuiltInPopulation.h"
 #include "ui/MainWindow.h"
+#include "ui/OpenTarget.h"
 #include "ui/SurfaceFormat.h"
 
 #include <QApplication>
@@ -53,6 +54,10 @@ int main(int argc, char** argv) {
       "Move sliders N times, print the slider-to-frame latencies (JSON, medians) and exit.", "N");
   parser.addOptions({help, version, set, model, design, reference, screenshot, windowShot, quit,
                      colours, overlays, view, unit, size, noCache, sex, latency});
+  parser.addPositionalArgument(
+      "FILE", "A design, a model, a training-set folder or a mesh to compare with (as --design, "
+              "--model, --set or --reference).",
+      "[FILE]");
   if (!parser.parse(arguments)) {
     std::fprintf(stderr, "mensura: %s\n%s", qPrintable(parser.errorText()),
                  qPrintable(parser.helpText()));
@@ -83,6 +88,31 @@ int main(int argc, char** argv) {
   if (parser.isSet(colours)) {
     options.colourMap = ui::colourMapFromString(parser.value(colours));
     if (!options.colourMap) return fail("--colors must be none, mean, reference or displacement");
+  }
+  if (const QStringList files = parser.positionalArguments(); !files.isEmpty()) {
+    if (files.size() > 1) return fail("give one FILE (a design, model, set folder or mesh)");
+    const ui::OpenTarget target = ui::classifyOpenTarget(files.front());
+    QString* slot = nullptr;
+    switch (target.kind) {
+    case ui::OpenKind::TrainingSet:
+      slot = &options.set;
+      break;
+    case ui::OpenKind::Model:
+      slot = &options.model;
+      break;
+    case ui::OpenKind::Design:
+      slot = &options.design;
+      break;
+    case ui::OpenKind::ReferenceMesh:
+      slot = &options.referenceMesh;
+      break;
+    case ui::OpenKind::Unknown:
+      return fail(files.front() + ": not a design, a model, a training-set folder or a mesh");
+    }
+    if (!slot->isEmpty())
+      return fail(files.front() + " is " + ui::describe(target.kind) +
+                  ", and an option already names one");
+    *slot = target.path;
   }
   if (parser.isSet(overlays)) {
     if (parser.value(overlays) != "on" && parser.value(overlays) != "off")

@@ -11,3 +11,12 @@ mensura_add_test(DesignFilesTest SOURCES DesignFilesTest.cpp TestPopulation.h Lo
 mensura_add_test(AutomationTest SOURCES AutomationTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI TIMEOUT 300)
 mensura_add_test(PopulationChoiceTest SOURCES PopulationChoiceTest.cpp LIBRARIES mensura_ui GUI)
 mensura_add_test(DisplayValueTest SOURCES DisplayValueTest.cpp LIBRARIES mensura_ui)
+mensura_add_test(OpenTargetTest SOURCES OpenTargetTest.cpp LIBRARIES mensura_ui)
+mensura_add_test(DropOpenerTest SOURCES DropOpenerTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
+mensura_add_test(LoadingPanelTest SOURCES LoadingPanelTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
+mensura_add_test(ExportDialogTest SOURCES ExportDialogTest.cpp TestPopulation.h ../app/AssimpInfo.h
+                 LIBRARIES mensura_ui TinyGLTF::TinyGLTF GUI)
+# `mensura FILE` with a file it cannot open: one line saying what it opens (before any window).
+add_test(NAME MensuraFileArgumentTest COMMAND $<TARGET_FILE:mensura> /nowhere/notes.txt)
+set_tests_properties(MensuraFileArgumentTest PROPERTIES PASS_REGULAR_EXPRESSION
+  "^mensura: /nowhere/notes.txt: not a design, a model, a training-set folder or a mesh\n$")
