@@ -1,0 +1,8 @@
+# The docs that promise commands run them: docs/worked-example.md, block by block.
+if(MENSURA_BUILD_GUI)
+  add_test(NAME WorkedExampleTest
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/worked-example-test.sh" $<TARGET_FILE:mensura-cli>
+                   $<TARGET_FILE:mensura> "${PROJECT_SOURCE_DIR}")
+  # It starts the designer under its own xvfb-run: alone, as the window tests run.
+  set_tests_properties(WorkedExampleTest PROPERTIES RUN_SERIAL ON TIMEOUT 600)
+endif()
