@@ -12,9 +12,9 @@ mensura_add_test(AutomationTest SOURCES AutomationTest.cpp TestPopulation.h LIBR
 mensura_add_test(PopulationChoiceTest SOURCES PopulationChoiceTest.cpp LIBRARIES mensura_ui GUI)
 mensura_add_test(DisplayValueTest SOURCES DisplayValueTest.cpp LIBRARIES mensura_ui)
 mensura_add_test(OpenTargetTest SOURCES OpenTargetTest.cpp LIBRARIES mensura_ui)
-mensura_add_test(DropOpenerTest SOURCES DropOpenerTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
-mensura_add_test(LoadingPanelTest SOURCES LoadingPanelTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
-mensura_add_test(ExportDialogTest SOURCES ExportDialogTest.cpp TestPopulation.h ../app/AssimpInfo.h
+mensura_add_test(DropOpenerTest SOURCES DropOpenerTest.cpp TestPopulation.h TestWindow.h LIBRARIES mensura_ui GUI)
+mensura_add_test(LoadingPanelTest SOURCES LoadingPanelTest.cpp TestPopulation.h TestWindow.h LIBRARIES mensura_ui GUI)
+mensura_add_test(ExportDialogTest SOURCES ExportDialogTest.cpp TestPopulation.h TestWindow.h ../app/AssimpInfo.h
                  LIBRARIES mensura_ui TinyGLTF::TinyGLTF GUI)
 # `mensura FILE` with a file it cannot open: one line saying what it opens (before any window).
 add_test(NAME MensuraFileArgumentTest COMMAND $<TARGET_FILE:mensura> /nowhere/notes.txt)

@@ -5,6 +5,7 @@
 #include "ui/DropOpener.h"
 
 #include "TestPopulation.h"
+#include "TestWindow.h"
 #include "core/io/MeshFile.h"
 #include "core/io/TrainingSetFile.h"
 #include "ui/Design.h"
@@ -74,31 +75,28 @@ private slots:
   }
 
   void aDroppedSetOpensAndThenItsDesign() {
-    MainWindow window;
-    window.setInteractive(false);
-    window.resize(1000, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QSignalSpy ready(&window, &MainWindow::modelReady);
+    const auto window = test::shownWindow();
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    QSignalSpy ready(window.get(), &MainWindow::modelReady);
     const auto data = urls({design_, set_});
-    QVERIFY(drop(&window, data.get()));
+    QVERIFY(drop(window.get(), data.get()));
     QTRY_VERIFY_WITH_TIMEOUT(ready.count() == 1, 60000);
-    QVERIFY(window.windowTitle().contains(QDir::toNativeSeparators(set_)));
-    const int stature = window.session().model().measurementSet.indexOf("stature");
-    QTRY_VERIFY_WITH_TIMEOUT(window.session().targets()[std::size_t(stature)].has_value(), 10000);
-    QCOMPARE(*window.session().targets()[std::size_t(stature)], 1800.0);
-    QVERIFY(window.windowTitle().contains("tall.mensura-design.json"));
+    QVERIFY(window->windowTitle().contains(QDir::toNativeSeparators(set_)));
+    const int stature = window->session().model().measurementSet.indexOf("stature");
+    QTRY_VERIFY_WITH_TIMEOUT(window->session().targets()[std::size_t(stature)].has_value(), 10000);
+    QCOMPARE(*window->session().targets()[std::size_t(stature)], 1800.0);
+    QVERIFY(window->windowTitle().contains("tall.mensura-design.json"));
 
     // A mesh of another topology, dropped as a reference: refused, saying why.
     const QString other = dir_.filePath("other.ply");
     writeMesh(other.toStdString(), cappedCylinder(100.0, 1000.0, 8, 3));
-    QSignalSpy errors(&window, &MainWindow::errorReported);
+    QSignalSpy errors(window.get(), &MainWindow::errorReported);
     const auto mesh = urls({other});
-    QVERIFY(drop(&window, mesh.get()));
+    QVERIFY(drop(window.get(), mesh.get()));
     QCOMPARE(errors.count(), 1);
     QVERIFY2(errors.at(0).at(0).toString().contains("same topology"),
              qPrintable(errors.at(0).at(0).toString()));
-    QTRY_VERIFY_WITH_TIMEOUT(window.session().worker().idle(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(window->session().worker().idle(), 20000);
   }
 
   void somethingElseIsNotAccepted() {

@@ -5,6 +5,7 @@
 #include "ui/ExportDialog.h"
 
 #include "TestPopulation.h"
+#include "TestWindow.h"
 #include "tests/app/AssimpInfo.h"
 #include "ui/MainWindow.h"
 #include "ui/SurfaceFormat.h"
@@ -91,24 +92,21 @@ private slots:
   // the first run, about two minutes) with the README's tall-broad design, written to FILE.
   void theMenuExportsThroughTheDialog() {
     const QString builtIn = qEnvironmentVariable("MENSURA_BUILTIN_EXPORT");
-    MainWindow window;
-    window.setInteractive(false);
-    window.resize(1200, 800);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const auto window = test::shownWindow({1200, 800});
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
     if (builtIn.isEmpty()) {
-      window.session().setModel(prepareModel(test::testModel(), "test population"));
+      window->session().setModel(prepareModel(test::testModel(), "test population"));
     } else {
-      QSignalSpy ready(&window, &MainWindow::modelReady);
-      window.openModelSource({ModelSource::Kind::BuiltIn, {}});
+      QSignalSpy ready(window.get(), &MainWindow::modelReady);
+      window->openModelSource({ModelSource::Kind::BuiltIn, {}});
       QTRY_VERIFY_WITH_TIMEOUT(ready.count() == 1, 900000);
-      QVERIFY(window.files().openDesign(QString(MENSURA_SOURCE_DIR) + "/resources/designs/tall-broad.json"));
+      QVERIFY(window->files().openDesign(QString(MENSURA_SOURCE_DIR) + "/resources/designs/tall-broad.json"));
     }
-    QTRY_VERIFY_WITH_TIMEOUT(window.session().isFinal(), 60000);
-    window.bodyView().setColourMap(ColourMap::DistanceToMean);
+    QTRY_VERIFY_WITH_TIMEOUT(window->session().isFinal(), 60000);
+    window->bodyView().setColourMap(ColourMap::DistanceToMean);
     const QString file = builtIn.isEmpty() ? dir_.filePath("menu.stl") : builtIn;
     QAction* action = nullptr;
-    for (QAction* a : window.findChildren<QAction*>())
+    for (QAction* a : window->findChildren<QAction*>())
       if (a->text() == "Export body with &colours...") action = a;
     QVERIFY(action);
     bool filled = false;
@@ -125,33 +123,30 @@ private slots:
     });
     action->trigger();
     QVERIFY(filled);
-    QVERIFY2(QFile::exists(file), qPrintable(window.lastError()));
+    QVERIFY2(QFile::exists(file), qPrintable(window->lastError()));
     if (builtIn.isEmpty()) { // STL in cm: the body's height along the set's up (+y), in cm
       const TriangleMesh back = readMesh(file.toStdString());
-      const Vertices& body = window.session().result()->result.vertices;
+      const Vertices& body = window->session().result()->result.vertices;
       const double want = (body.col(1).maxCoeff() - body.col(1).minCoeff()) / 10.0;
       const double got = back.vertices.col(1).maxCoeff() - back.vertices.col(1).minCoeff();
       QVERIFY2(std::abs(got - want) < 1e-4, qPrintable(QString("%1 vs %2").arg(got).arg(want)));
     }
-    QTRY_VERIFY_WITH_TIMEOUT(window.session().worker().idle(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(window->session().worker().idle(), 20000);
   }
 
   void theWindowExportsGltfThatOthersRead() {
-    MainWindow window;
-    window.setInteractive(false);
-    window.resize(1000, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.session().setModel(prepareModel(test::testModel(), "test population"));
-    const int stature = window.session().model().measurementSet.indexOf("stature");
-    window.session().setTarget(stature, 1750.0);
-    QTRY_VERIFY_WITH_TIMEOUT(window.session().isFinal(), 20000);
-    window.bodyView().setColourMap(ColourMap::DistanceToMean);
+    const auto window = test::shownWindow();
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    window->session().setModel(prepareModel(test::testModel(), "test population"));
+    const int stature = window->session().model().measurementSet.indexOf("stature");
+    window->session().setTarget(stature, 1750.0);
+    QTRY_VERIFY_WITH_TIMEOUT(window->session().isFinal(), 20000);
+    window->bodyView().setColourMap(ColourMap::DistanceToMean);
     const QString file = dir_.filePath("designer.glb");
-    QVERIFY2(window.files().exportBody(file, true), qPrintable(window.lastError()));
+    QVERIFY2(window->files().exportBody(file, true), qPrintable(window->lastError()));
 
-    const Vertices& body = window.session().result()->result.vertices;
-    const Faces& faces = window.session().model().faces;
+    const Vertices& body = window->session().result()->result.vertices;
+    const Faces& faces = window->session().model().faces;
     tinygltf::TinyGLTF reader;
     tinygltf::Model model;
     std::string error, warning;
@@ -176,7 +171,7 @@ private slots:
       QVERIFY(std::abs(info->minimum[std::size_t(k)] - body.col(k).minCoeff() / 1000.0) < 1e-6);
       QVERIFY(std::abs(info->maximum[std::size_t(k)] - body.col(k).maxCoeff() / 1000.0) < 1e-6);
     }
-    QTRY_VERIFY_WITH_TIMEOUT(window.session().worker().idle(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(window->session().worker().idle(), 20000);
   }
 };
 

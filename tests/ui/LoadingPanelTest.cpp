@@ -8,6 +8,7 @@
 #include "ui/LoadingPanel.h"
 
 #include "TestPopulation.h"
+#include "TestWindow.h"
 #include "core/io/TrainingSetFile.h"
 #include "ui/MainWindow.h"
 #include "ui/SurfaceFormat.h"
@@ -61,40 +62,34 @@ private slots:
   void theWindowShowsItWhileASetLoads() {
     const QString set = dir_.filePath("set");
     writeTrainingSet(set.toStdString(), test::testPopulation(20));
-    MainWindow window;
-    window.setInteractive(false);
-    window.resize(1000, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QSignalSpy ready(&window, &MainWindow::modelReady);
-    window.openModelSource({ModelSource::Kind::TrainingSet, set});
-    QVERIFY(window.loadingPanel()->isVisible());
-    QVERIFY(window.loadingPanel()->parentWidget() == window.viewport());
-    QVERIFY2(window.loadingPanel()->text().startsWith("Opening " + QDir::toNativeSeparators(set)),
-             qPrintable(window.loadingPanel()->text()));
+    const auto window = test::shownWindow();
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    QSignalSpy ready(window.get(), &MainWindow::modelReady);
+    window->openModelSource({ModelSource::Kind::TrainingSet, set});
+    QVERIFY(window->loadingPanel()->isVisible());
+    QVERIFY(window->loadingPanel()->parentWidget() == window->viewport());
+    QVERIFY2(window->loadingPanel()->text().startsWith("Opening " + QDir::toNativeSeparators(set)),
+             qPrintable(window->loadingPanel()->text()));
     QTRY_VERIFY_WITH_TIMEOUT(ready.count() == 1, 60000);
-    QVERIFY(!window.loadingPanel()->isVisible());
-    QTRY_VERIFY_WITH_TIMEOUT(window.session().worker().idle(), 20000);
+    QVERIFY(!window->loadingPanel()->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(window->session().worker().idle(), 20000);
   }
 
   void aRealFirstStart() {
     const QString shot = qEnvironmentVariable("MENSURA_FIRST_START_SCREENSHOT");
     if (shot.isEmpty()) QSKIP("set MENSURA_FIRST_START_SCREENSHOT=PNG to run a real first start");
-    MainWindow window;
-    window.setInteractive(false);
-    window.loader().setCacheDirectory(dir_.filePath("empty-cache"));
-    window.resize(1400, 860);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QSignalSpy ready(&window, &MainWindow::modelReady);
-    window.openModelSource({ModelSource::Kind::BuiltIn, {}});
-    QVERIFY(window.loadingPanel()->text().startsWith("Preparing the built-in population"));
-    QTRY_VERIFY_WITH_TIMEOUT(window.loadingPanel()->text().contains("left"), 300000);
+    const auto window = test::shownWindow({1400, 860});
+    window->loader().setCacheDirectory(dir_.filePath("empty-cache"));
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    QSignalSpy ready(window.get(), &MainWindow::modelReady);
+    window->openModelSource({ModelSource::Kind::BuiltIn, {}});
+    QVERIFY(window->loadingPanel()->text().startsWith("Preparing the built-in population"));
+    QTRY_VERIFY_WITH_TIMEOUT(window->loadingPanel()->text().contains("left"), 300000);
     QTest::qWait(1500); // a few more bodies, so the estimate has settled
-    QVERIFY(window.grab().toImage().save(shot));
-    qInfo("%s\n-> %s", qPrintable(window.loadingPanel()->text()), qPrintable(shot));
+    QVERIFY(window->grab().toImage().save(shot));
+    qInfo("%s\n-> %s", qPrintable(window->loadingPanel()->text()), qPrintable(shot));
     QTRY_VERIFY_WITH_TIMEOUT(ready.count() == 1, 900000);
-    QVERIFY(!window.loadingPanel()->isVisible());
+    QVERIFY(!window->loadingPanel()->isVisible());
   }
 };
 
