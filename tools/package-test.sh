@@ -124,8 +124,8 @@ completion=$(bash -c 'source /usr/share/bash-completion/completions/mensura-cli
 [ "$completion" = "mm cm m in" ] || fail "bash completion of predict --units: '$completion'"
 
 echo "== package: mensura-cli measurements"
-/usr/bin/mensura-cli measurements | grep -q 'buttock_circumference.*hip girth' ||
-  fail "the catalogue lacks the ISO names"
+/usr/bin/mensura-cli measurements >measurements.txt || fail "mensura-cli measurements"
+grep -q 'buttock_circumference.*hip girth' measurements.txt || fail "the catalogue lacks the ISO names"
 
 echo "== package: mensura-cli synth -> train -> predict"
 if /usr/bin/mensura-cli synth --help >/dev/null 2>&1; then

@@ -18,7 +18,9 @@ complete_words() {
 expect() { # expect "WHAT" WORD WORDS...: WORD must be among the offers for WORDS
   local what=$1 word=$2
   shift 2
-  if ! complete_words "$@" | grep -qxF -- "$word"; then
+  local offers
+  offers=$(complete_words "$@") # not piped into grep -q: its early exit would fail the pipe
+  if ! grep -qxF -- "$word" <<<"$offers"; then
     echo "FAILED: $what: '$word' not offered for: $*"
     failures=$((failures + 1))
   fi
