@@ -2,6 +2,7 @@
 
 #include "core/common/InputError.h"
 #include "core/io/AtomicFile.h"
+#include "core/io/FileBytes.h"
 #include "core/io/Json.h"
 #include "core/io/MeasurementSetFile.h"
 #include "core/measure/Measurer.h"
@@ -10,12 +11,14 @@
 
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include <unistd.h>
 
 namespace mensura {
 namespace {
@@ -132,21 +135,23 @@ private:
 
 class FileSource : public ByteSource {
 public:
-  FileSource(const std::filesystem::path& path, std::uint64_t size)
-      : in_(path, std::ios::binary), size_(size) {
-    if (!in_) throw InputError(path.string(), "cannot be opened");
-  }
-  std::uint64_t size() const override { return size_; }
-  void seek(std::uint64_t offset) override { in_.seekg(static_cast<std::streamoff>(offset)); }
+  explicit FileSource(const std::filesystem::path& path) : file_(path) {}
+  std::uint64_t size() const override { return file_.size(); }
+  void seek(std::uint64_t offset) override { at_ = offset; }
   void read(char* data, std::size_t count) override {
-    in_.read(data, static_cast<std::streamsize>(count));
-    if (in_.gcount() != static_cast<std::streamsize>(count))
-      throw std::runtime_error("the file changed while it was being read");
+    while (count > 0) {
+      const ssize_t n = ::pread(file_.descriptor(), data, count, static_cast<off_t>(at_));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw std::runtime_error("the file changed while it was being read");
+      data += n;
+      count -= static_cast<std::size_t>(n);
+      at_ += static_cast<std::uint64_t>(n);
+    }
   }
 
 private:
-  std::ifstream in_;
-  std::uint64_t size_;
+  ReadableFile file_;
+  std::uint64_t at_ = 0;
 };
 
 class Parser {
@@ -373,14 +378,7 @@ void writeModel(const std::filesystem::path& path, const Model& model) {
 }
 
 Model readModel(const std::filesystem::path& path, const Limits& limits) {
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (error || !std::filesystem::exists(status)) throw InputError(path.string(), "does not exist");
-  if (std::filesystem::is_directory(status))
-    throw InputError(path.string(), "is a folder, not a model file");
-  const std::uint64_t size = std::filesystem::file_size(path, error);
-  if (error) throw InputError(path.string(), "cannot be read: " + error.message());
-  FileSource file(path, size);
+  FileSource file(path); // refuses missing files, folders, FIFOs and devices
   try {
     return Parser(file, path.string()).parse(limits);
   } catch (const std::runtime_error& e) {

@@ -173,7 +173,7 @@ private slots:
     writeText(file("ok.json"), R"({"units":"mm","values":{"stature":1200}})");
     const Run run = cli({"predict", "--model", file("absent.mensura-model"), "--measurements",
                          file("ok.json"), "--out", file("x.ply")});
-    checkOneLineError(run, file("absent.mensura-model"), "does not exist");
+    checkOneLineError(run, file("absent.mensura-model"), "file not found");
     const Run folder = cli({"predict", "--model", dir_.path(), "--measurements", file("ok.json"),
                             "--out", file("x.ply")});
     checkOneLineError(folder, dir_.path(), "folder");
