@@ -1,6 +1,7 @@
 #include "core/io/AtomicFile.h"
 
 #include "core/common/InputError.h"
+#include "core/io/TemporaryPath.h"
 
 #include <array>
 #include <cerrno>
@@ -85,12 +86,9 @@ public:
     std::mt19937_64 random(entropy() ^ static_cast<std::uint64_t>(::getpid()));
     struct stat existing {};
     const bool targetExists = ::stat(target.c_str(), &existing) == 0;
+    removeStaleTemporariesOnce(folder);
     for (int attempt = 0; attempt < 100; ++attempt) {
-      // Hidden, beside the target (same file system, so rename is atomic), unique per attempt.
-      std::string name = ".";
-      name += target.filename().string();
-      name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(random() % 1000000000);
-      path_ = folder / name;
+      path_ = temporaryPathBeside(target, random());
       fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
       if (fd_ >= 0) break;
       if (errno != EEXIST)

@@ -2,6 +2,8 @@
 // The one way Mensura writes a file: into a temporary file beside the target, flushed and
 // fsync'ed, then renamed over the target. A crash, a kill -9 or a full disk therefore leaves
 // either the old file or the complete new one, never a half-written file where a good one was.
+// The temporary file a killed writer leaves behind (".NAME.tmp-PID-RANDOM") is removed by the
+// first atomic write of a later process to that folder (TemporaryPath.h).
 
 #include <filesystem>
 #include <functional>
