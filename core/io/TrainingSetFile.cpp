@@ -1,7 +1,10 @@
 #include "core/io/TrainingSetFile.h"
 
 #include "core/common/InputError.h"
+#include "core/io/AtomicFolder.h"
 #include "core/io/Json.h"
+#include "core/io/TemporaryPath.h"
+#include "core/io/UniqueFileNames.h"
 #include "core/io/MeasurementSetFile.h"
 #include "core/measure/Measurer.h"
 
@@ -13,6 +16,8 @@
 #include <set>
 #include <stdexcept>
 #include <thread>
+
+#include <sys/stat.h>
 
 namespace mensura {
 namespace {
@@ -121,11 +126,14 @@ void parallelFor(int count, int threads, const std::function<void(int)>& task,
 // ---------------------------------------------------------------------------------------------
 // Manifest checks.
 
+bool hasControlCharacter(const std::string& text) {
+  return std::any_of(text.begin(), text.end(), [](char c) { return (c >= 0 && c < 0x20) || c == 0x7f; });
+}
+
 // A path from the manifest, relative to the set's folder and never leaving it.
 fs::path pathInside(const fs::path& dir, const JsonNode& node) {
   const std::string& text = node.asNonEmptyString();
-  if (std::any_of(text.begin(), text.end(), [](char c) { return c >= 0 && c < 0x20; }))
-    node.fail("contains a control character");
+  if (hasControlCharacter(text)) node.fail("contains a control character");
   if (text.find('\\') != std::string::npos)
     node.fail("uses '\\'; write paths with '/' (\"subjects/0001.ply\")");
   if (text.front() == '/' || (text.size() >= 2 && text[1] == ':'))
@@ -181,6 +189,9 @@ parseSubjects(const fs::path& dir, const JsonNode& subjects, const Limits& limit
     entry.mesh = pathInside(dir, mesh);
     entry.id = node.has("id") ? node.get("id").asNonEmptyString()
                               : fs::path(mesh.asString()).stem().string();
+    if (hasControlCharacter(entry.id))
+      node.get("id").fail("contains a control character (a line break, a tab...); ids name "
+                          "subjects in tables and file names");
     if (const auto it = ids.find(entry.id); it != ids.end())
       (node.has("id") ? node.get("id") : mesh)
           .fail("repeats the subject id \"" + entry.id + "\" of subjects[" +
@@ -259,7 +270,7 @@ void requireTemplateTopology(const std::string& source, const TriangleMesh& subj
     }
 }
 
-TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoadOptions& options) {
+TrainingSetManifest readTrainingSetManifest(const fs::path& dirOrManifest, const Limits& limits) {
   std::error_code ec;
   const bool isFile = fs::is_regular_file(dirOrManifest, ec);
   const fs::path dir = isFile ? dirOrManifest.parent_path() : dirOrManifest;
@@ -271,15 +282,46 @@ TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoad
   if (!fs::exists(manifestFile, ec))
     throw InputError(manifestFile.string(), "file not found; a training-set folder holds a "
                                             "manifest.json (see docs/training-set-format.md)");
-  const Limits& limits = options.limits;
-  const TrainingSetManifest manifest =
+  TrainingSetManifest manifest =
       parseTrainingSetManifest(readJsonFile(manifestFile, limits), dir, limits);
+  manifest.manifestFile = manifestFile;
+  return manifest;
+}
+
+namespace {
+
+// Two manifest entries naming one file through a symlink or a hard link: the paths differ, so
+// only the file system can tell (the same device and inode).
+void requireOwnMeshFiles(const TrainingSetManifest& manifest) {
+  std::map<std::pair<dev_t, ino_t>, std::size_t> seen;
+  for (std::size_t i = 0; i < manifest.subjects.size(); ++i) {
+    struct stat info {};
+    const fs::path& mesh = manifest.subjects[i].mesh;
+    if (::stat(mesh.c_str(), &info) != 0) continue; // missing: reading it will say so
+    const auto [it, inserted] = seen.try_emplace({info.st_dev, info.st_ino}, i);
+    if (!inserted)
+      throw InputError(manifest.manifestFile.string(),
+                       "subjects[" + std::to_string(i) + "] (" + mesh.string() +
+                           ") is the same file as the mesh of subjects[" +
+                           std::to_string(it->second) + "] (" +
+                           manifest.subjects[it->second].mesh.string() +
+                           "), through a link; each subject needs its own mesh file");
+  }
+}
+
+} // namespace
+
+TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoadOptions& options) {
+  const Limits& limits = options.limits;
+  const TrainingSetManifest manifest = readTrainingSetManifest(dirOrManifest, limits);
+  const fs::path& manifestFile = manifest.manifestFile;
   const fs::path& templateFile = manifest.templateFile;
   const fs::path& measurementsFile = manifest.measurementsFile;
   const auto& entries = manifest.subjects;
 
   TrainingSet set;
   set.name = manifest.name;
+  set.source = manifestFile.string();
   MeshReadOptions meshOptions;
   meshOptions.limits = limits;
   set.templateMesh = readMesh(templateFile, meshOptions);
@@ -301,6 +343,8 @@ TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoad
                      "too large: " + std::to_string(entries.size()) + " subjects of " +
                          std::to_string(templateVertices) + " vertices, more than the limit of " +
                          std::to_string(limits.maxSetVertices) + " subject vertices in a set");
+
+  requireOwnMeshFiles(manifest);
 
   // The template's faces are validated; a subject repeating them needs no second analysis.
   MeshReadOptions subjectOptions = meshOptions;
@@ -328,28 +372,6 @@ TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoad
 
 namespace {
 
-// A file name made from a subject id: [A-Za-z0-9._-] kept, anything else '_', unique.
-std::string fileNameFor(const std::string& id, std::set<std::string>& taken) {
-  std::string name;
-  for (const char c : id) {
-    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '-' || c == '_' || c == '.';
-    name += safe ? c : '_';
-  }
-  if (name.empty() || name.front() == '.') name.insert(name.begin(), '_');
-  if (name.size() > 100) name.resize(100);
-  const auto lower = [](std::string s) {
-    for (char& c : s)
-      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s; // case-insensitive file systems must not merge two subjects
-  };
-  std::string unique = name;
-  for (int n = 2; taken.count(lower(unique)); ++n)
-    unique = name + "-" + std::to_string(n);
-  taken.insert(lower(unique));
-  return unique;
-}
-
 // Metadata that reads as a JSON number is written as one ("31", not "\"31\"").
 JsonValue metadataValue(const std::string& text) {
   if (text.empty() || text.size() > 32) return JsonValue(text);
@@ -363,6 +385,36 @@ JsonValue metadataValue(const std::string& text) {
 
 } // namespace
 
+void checkTrainingSetTarget(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "exists and is not a folder");
+    // Only what a set folder holds may be replaced: nobody's other files go with it.
+    const auto isMesh = [](const fs::path& p) {
+      return p.extension() == ".ply" || p.extension() == ".obj";
+    };
+    const auto refuse = [&](const fs::path& other) {
+      throw InputError(dir.string(),
+                       "holds files that are not part of a training set (" + other.string() +
+                           "); a set is written as a whole folder, which would replace them: "
+                           "write it to a new or empty folder");
+    };
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (temporaryOwner(name)) continue;
+      if (name == trainingSetManifestName || name == "measurements.json" ||
+          name == "template.ply" || name == "template.obj")
+        continue;
+      if (name != "subjects" || !it->is_directory()) refuse(it->path());
+      for (fs::directory_iterator sub(it->path(), ec); !ec && sub != end; sub.increment(ec))
+        if (!isMesh(sub->path()) && !temporaryOwner(sub->path().filename().string()))
+          refuse(sub->path());
+    }
+    if (ec) throw InputError(dir.string(), "cannot be listed: " + ec.message());
+  }
+  AtomicFolder probe(dir); // can a folder be made beside it? (removed again at once)
+}
+
 void writeTrainingSet(const fs::path& dir, const TrainingSet& set,
                       const TrainingSetWriteOptions& options) {
   if (options.subjectFormat != MeshFormat::Ply && options.subjectFormat != MeshFormat::Obj)
@@ -375,6 +427,8 @@ void writeTrainingSet(const fs::path& dir, const TrainingSet& set,
   std::set<std::string> ids;
   for (const TrainingSubject& s : set.subjects) {
     if (s.id.empty()) throw std::invalid_argument("training set: a subject has an empty id");
+    if (hasControlCharacter(s.id))
+      throw std::invalid_argument("training set: a subject id contains a control character");
     if (!ids.insert(s.id).second)
       throw std::invalid_argument("training set: the subject id \"" + s.id + "\" repeats");
     if (s.vertices.rows() != set.templateMesh.vertices.rows())
@@ -384,8 +438,11 @@ void writeTrainingSet(const fs::path& dir, const TrainingSet& set,
   }
   const JsonValue measurements = measurementSetToJson(set.measurementSet);
 
+  checkTrainingSetTarget(dir);
+  AtomicFolder folder(dir);
+  const fs::path& out = folder.path();
   std::error_code ec;
-  fs::create_directories(dir / "subjects", ec);
+  fs::create_directories(out / "subjects", ec);
   if (ec) throw InputError(dir.string(), "cannot create the folder: " + ec.message());
 
   const std::string extension = options.subjectFormat == MeshFormat::Ply ? ".ply" : ".obj";
@@ -393,18 +450,18 @@ void writeTrainingSet(const fs::path& dir, const TrainingSet& set,
   meshOptions.binary = options.binary;
   meshOptions.singlePrecision = options.singlePrecision;
   const std::string templateName = "template" + extension;
-  writeMesh(dir / templateName, set.templateMesh, meshOptions);
-  writeJsonFile(dir / "measurements.json", measurements);
+  writeMesh(out / templateName, set.templateMesh, meshOptions);
+  writeJsonFile(out / "measurements.json", measurements);
 
-  std::set<std::string> taken;
+  UniqueFileNames names;
   std::vector<std::string> files;
   for (const TrainingSubject& s : set.subjects)
-    files.push_back("subjects/" + fileNameFor(s.id, taken) + extension);
+    files.push_back("subjects/" + names.add(s.id) + extension);
   parallelFor(
       static_cast<int>(set.subjects.size()), options.threads,
       [&](int i) {
         const TrainingSubject& subject = set.subjects[static_cast<std::size_t>(i)];
-        writeMesh(dir / files[static_cast<std::size_t>(i)],
+        writeMesh(out / files[static_cast<std::size_t>(i)],
                   TriangleMesh{subject.vertices, set.templateMesh.faces}, meshOptions);
       },
       options.progress, options.cancel);
@@ -428,7 +485,8 @@ void writeTrainingSet(const fs::path& dir, const TrainingSet& set,
     for (const auto& [key, value] : set.subjects[i].metadata)
       metadata.set(key, metadataValue(value));
   }
-  writeJsonFile(dir / trainingSetManifestName, manifest);
+  writeJsonFile(out / trainingSetManifestName, manifest);
+  folder.commit();
 }
 
 } // namespace mensura

@@ -47,6 +47,7 @@ struct TrainingSetManifest {
   std::filesystem::path templateFile;
   std::filesystem::path measurementsFile;
   std::vector<Subject> subjects;
+  std::filesystem::path manifestFile; // set by readTrainingSetManifest
 };
 
 // The manifest alone, without touching any other file (for a quick look, and for fuzzing).
@@ -55,6 +56,12 @@ struct TrainingSetManifest {
 TrainingSetManifest parseTrainingSetManifest(const JsonDocument& manifest,
                                              const std::filesystem::path& dir,
                                              const Limits& limits = defaultLimits);
+
+// The manifest of a set folder (or the manifest file itself), read and checked.
+// dirOrManifest: in, as loadTrainingSet takes it. Throws InputError as parseTrainingSetManifest
+// does, and for a missing folder or manifest.
+TrainingSetManifest readTrainingSetManifest(const std::filesystem::path& dirOrManifest,
+                                            const Limits& limits = defaultLimits);
 
 // Called with the number of subjects done so far and the total, always on the calling thread,
 // with `done` increasing and a last call (total, total) on success.
@@ -89,12 +96,20 @@ struct TrainingSetWriteOptions {
   CancellationToken cancel;
 };
 
-// Writes `set` as a training-set folder that loadTrainingSet reads back. Creates `dir` if
-// needed. Each file is written atomically and the manifest last, so an interrupted write never
-// leaves a manifest that lists missing files. Subject file names are made from the ids (unsafe
-// characters replaced). Throws std::invalid_argument for a set that would not load (subject
-// vertex counts, empty or repeated ids, up/front not ±x/±y/±z), InputError for an OS error,
-// Cancelled if cancelled.
+// Throws InputError unless writeTrainingSet can write a set to `dir`: a new folder (its parent
+// is created), an empty one, or one that holds only a training set's files (manifest.json,
+// template.*, measurements.json, subjects/ of meshes), which is replaced as a whole; and a
+// folder can be made beside it (permission, disk, a file in the way). Generators call it first,
+// so that a set is never made only to find that it cannot be written.
+void checkTrainingSetTarget(const std::filesystem::path& dir);
+
+// Writes `set` as a training-set folder that loadTrainingSet reads back, as a whole
+// (AtomicFolder): into a temporary folder beside `dir` that then takes its place, so a kill or a
+// full disk leaves the old set or the new one, never a mix. `dir` must pass
+// checkTrainingSetTarget. Subject file names are made from the ids (unsafe characters replaced).
+// Throws std::invalid_argument for a set that would not load (subject vertex counts, empty,
+// repeated or control-character ids, up/front not ±x/±y/±z), InputError for a refused target
+// or an OS error, Cancelled if cancelled.
 void writeTrainingSet(const std::filesystem::path& dir, const TrainingSet& set,
                       const TrainingSetWriteOptions& options = {});
 

@@ -18,19 +18,24 @@
 namespace mensura {
 namespace {
 
+// The name of the set in messages: the file it came from, else (a generated set) its name.
+const std::string& sourceOf(const TrainingSet& set) {
+  return set.source.empty() ? set.name : set.source;
+}
+
 void checkSubjects(const TrainingSet& set) {
   if (set.subjects.size() < 2)
-    throw InputError(set.name, "a model needs at least two training subjects, the set has " +
+    throw InputError(sourceOf(set), "a model needs at least two training subjects, the set has " +
                                    std::to_string(set.subjects.size()));
   if (set.measurementSet.measurements.empty())
-    throw InputError(set.name, "the set defines no measurements");
+    throw InputError(sourceOf(set), "the set defines no measurements");
   const Eigen::Index rows = set.templateMesh.vertices.rows();
   for (const TrainingSubject& s : set.subjects) {
     if (s.vertices.rows() != rows)
-      throw InputError(set.name, "subject '" + s.id + "' has " + std::to_string(s.vertices.rows()) +
+      throw InputError(sourceOf(set), "subject '" + s.id + "' has " + std::to_string(s.vertices.rows()) +
                                      " vertices, the template " + std::to_string(rows));
     if (!s.vertices.allFinite())
-      throw InputError(set.name, "subject '" + s.id + "' has non-finite coordinates");
+      throw InputError(sourceOf(set), "subject '" + s.id + "' has non-finite coordinates");
   }
 }
 
@@ -89,7 +94,7 @@ Model trainModel(const TrainingSet& set, const TrainingOptions& options,
     for (Eigen::Index j = 0; j < model.trainingMeasurements.cols(); ++j) {
       const double value = model.trainingMeasurements(i, j);
       if (!std::isfinite(value) || value <= 0.0)
-        throw InputError(set.name, "measurement '" +
+        throw InputError(sourceOf(set), "measurement '" +
                                        model.measurementSet.measurements[std::size_t(j)].name +
                                        "' is " + std::to_string(value) + " on subject '" +
                                        set.subjects[std::size_t(i)].id +
@@ -105,7 +110,7 @@ Model trainModel(const TrainingSet& set, const TrainingOptions& options,
   try {
     pc = principalComponents(shapes, options.varianceShare, cancel);
   } catch (const std::invalid_argument& e) {
-    throw InputError(set.name, e.what());
+    throw InputError(sourceOf(set), e.what());
   }
   if (progress) progress("pca", 1, 1);
   model.shapeSpace = std::move(pc.space);

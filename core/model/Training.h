@@ -24,7 +24,8 @@ using TrainingProgress = std::function<void(const std::string& step, int done, i
 // set:      in, at least two subjects of the template's topology, at least one measurement
 // options:  in, see above
 // progress: in, optional; cancel: in, polled between subjects and PCA blocks
-// Throws InputError (source: the set's name) for a set that cannot make a model: fewer than two
+// Throws InputError (source: the set's manifest, or its name if generated) for a set that
+// cannot make a model: fewer than two
 // subjects, a subject with another vertex count or non-finite coordinates, no measurements, a
 // measurement that is not finite and positive on some subject (naming both); Cancelled.
 Model trainModel(const TrainingSet& set, const TrainingOptions& options = {},

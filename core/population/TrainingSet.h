@@ -20,6 +20,7 @@ struct TrainingSubject {
 
 struct TrainingSet {
   std::string name;
+  std::string source; // where it was read from (its manifest), for messages; empty if generated
   TriangleMesh templateMesh;    // defines the connectivity of every subject
   MeasurementSet measurementSet;
   std::vector<TrainingSubject> subjects;

@@ -15,6 +15,11 @@
 #include <sstream>
 #include <thread>
 
+#include <csignal>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 using namespace mensura;
 using mensura::test::CylinderSet;
 namespace fs = std::filesystem;
@@ -547,6 +552,119 @@ private slots:
              "\"age\": " + std::string(100, '[') + std::string(100, ']'));
     QCOMPARE(set.error(), QString("SET/manifest.json:25: nests arrays and objects deeper than the "
                                   "limit of 64 levels (column 76)"));
+  }
+
+  // A set is written as a whole: killed part-way or out of disk, the old set stays, complete and
+  // alone, and the killed writer's leftovers go with the next write beside it.
+  void writingReplacesASetAsAWhole() {
+    QTemporaryDir dir;
+    const fs::path target = fs::path(dir.path().toStdString()) / "set";
+    const TrainingSet old = manyCylinders(6);
+    writeTrainingSet(target, old);
+    TrainingSet next = manyCylinders(6);
+    for (TrainingSubject& s : next.subjects)
+      s.vertices *= 1.5;
+
+    const pid_t killed = ::fork();
+    if (killed == 0) {
+      TrainingSetWriteOptions options;
+      options.threads = 1;
+      options.progress = [](int done, int) {
+        if (done >= 3) ::kill(::getpid(), SIGKILL); // 3 of 6 subjects written
+      };
+      try {
+        writeTrainingSet(target, next, options);
+      } catch (...) {
+      }
+      ::_exit(3);
+    }
+    int status = 0;
+    ::waitpid(killed, &status, 0);
+    QVERIFY(WIFSIGNALED(status));
+    compareSets(loadTrainingSet(target), old);
+    std::vector<fs::path> left;
+    for (const auto& entry : fs::directory_iterator(target.parent_path()))
+      if (entry.path() != target) left.push_back(entry.path());
+    QCOMPARE(left.size(), std::size_t{1}); // the killed writer's temporary folder
+    QVERIFY(left.front().filename().string().starts_with(".set.tmp-" + std::to_string(killed)));
+
+    const pid_t full = ::fork();
+    if (full == 0) {
+      std::signal(SIGXFSZ, SIG_IGN); // the write fails with EFBIG, as on a full disk
+      const rlimit limit{2000, 2000};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+      try {
+        writeTrainingSet(target, next);
+      } catch (const InputError&) {
+        ::_exit(0);
+      } catch (...) {
+      }
+      ::_exit(1);
+    }
+    ::waitpid(full, &status, 0);
+    QVERIFY(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    compareSets(loadTrainingSet(target), old);
+
+    writeTrainingSet(target, next);
+    compareSets(loadTrainingSet(target), next);
+    QVERIFY(!fs::exists(left.front()));
+    std::vector<fs::path> after;
+    for (const auto& entry : fs::directory_iterator(target.parent_path()))
+      after.push_back(entry.path());
+    QCOMPARE(after, std::vector<fs::path>{target});
+  }
+
+  // A folder holding anything but a set is not replaced: nobody's files go with it.
+  void refusesToReplaceAFolderOfOtherFiles() {
+    QTemporaryDir dir;
+    const fs::path target = fs::path(dir.path().toStdString()) / "mine";
+    fs::create_directories(target / "subjects");
+    writeText(target / "notes.txt", "mine");
+    try {
+      writeTrainingSet(target, CylinderSet::trainingSet());
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("holds files that are not part of a training set"),
+               e.what());
+      QVERIFY2(QString(e.what()).contains("notes.txt"), e.what());
+    }
+    QCOMPARE(readText(target / "notes.txt"), std::string("mine"));
+    fs::remove(target / "notes.txt");
+    writeText(target / "subjects" / "notes.txt", "mine too");
+    QVERIFY_THROWS_EXCEPTION(InputError, checkTrainingSetTarget(target));
+    fs::remove(target / "subjects" / "notes.txt");
+    checkTrainingSetTarget(target); // an empty set folder is fine
+    writeText(fs::path(dir.path().toStdString()) / "a-file", "x");
+    QVERIFY_THROWS_EXCEPTION(InputError, checkTrainingSetTarget(
+                                             fs::path(dir.path().toStdString()) / "a-file"));
+  }
+
+  // Two manifest entries for one file through a link, and ids with control characters.
+  void refusesSharedMeshesAndControlCharacterIds() {
+    const SetCopy linked;
+    fs::remove(linked.file("subjects/c2.ply"));
+    fs::create_symlink("c1.ply", linked.file("subjects/c2.ply"));
+    QCOMPARE(linked.error(),
+             QString("SET/manifest.json: subjects[1] (SET/subjects/c2.ply) is the same file as the "
+                     "mesh of subjects[0] (SET/subjects/c1.ply), through a link; each subject "
+                     "needs its own mesh file"));
+    const SetCopy newline;
+    newline.edit("manifest.json", "\"id\": \"c1\"", "\"id\": \"c\\n1\"");
+    QVERIFY2(newline.error().contains("\"subjects[0].id\" contains a control character"),
+             qPrintable(newline.error()));
+    TrainingSet set = CylinderSet::trainingSet();
+    set.subjects[0].id = "a\tb";
+    QTemporaryDir dir;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             writeTrainingSet(fs::path(dir.path().toStdString()) / "s", set));
+  }
+
+  void knowsWhereItCameFrom() {
+    const TrainingSet set = loadTrainingSet(committedSet);
+    QCOMPARE(set.source, (committedSet / "manifest.json").string());
+    const TrainingSetManifest manifest = readTrainingSetManifest(committedSet);
+    QCOMPARE(manifest.manifestFile, committedSet / "manifest.json");
+    QCOMPARE(manifest.subjects.at(2).mesh, committedSet / "subjects/c3.obj");
   }
 
   void refusesAFolderWithoutManifest() {
