@@ -3,6 +3,7 @@
 #include "core/common/InputError.h"
 #include "core/io/FileBytes.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -149,6 +150,20 @@ private:
   long line_ = 1;
 };
 
+// UTF-16 (a spreadsheet's "Unicode text") and other binary data: every second byte of ASCII
+// text in UTF-16 is a NUL, which no CSV holds, and which would also cut messages short.
+void refuseBinary(std::string_view text, const std::string& source) {
+  const bool utf16 = text.starts_with("\xFF\xFE") || text.starts_with("\xFE\xFF") ||
+                     (text.size() >= 2 && (text[0] == '\0') != (text[1] == '\0'));
+  if (utf16)
+    throw InputError(source, "is UTF-16 text; save it as UTF-8 CSV (comma separated)");
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string_view::npos) return;
+  const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + nul, '\n'));
+  throw InputError(source,
+                   "has a NUL byte (byte " + std::to_string(nul) + "): not a text CSV file", line);
+}
+
 bool isBlank(const std::vector<std::string>& record) {
   return record.size() == 1 && trim(record[0]).empty();
 }
@@ -160,6 +175,7 @@ CsvTable CsvTable::parse(std::string_view text, std::string source, const Limits
     throw InputError(source, "too large: " + std::to_string(text.size()) + " bytes, limit " +
                                  std::to_string(limits.maxFileBytes));
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  refuseBinary(text, source);
   std::string converted;
   if (!isValidUtf8(text)) {
     converted = latin1ToUtf8(text);

@@ -51,6 +51,7 @@ public:
     if (text_.empty()) builder_.fail("empty file");
     if (const std::size_t at = text::findBinaryByte(text_); at != std::string_view::npos)
       builder_.fail("not a text file: binary data at byte " + std::to_string(at));
+    if (text::endsLinesWithCarriageReturns(text_)) builder_.fail(text::carriageReturnMessage());
     std::size_t vertices = 0, faces = 0;
     countStatements(text_, vertices, faces);
     builder_.reserve(vertices, faces);

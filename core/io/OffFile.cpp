@@ -22,10 +22,17 @@ public:
     if (const std::size_t at = text::findBinaryByte(text_); at != std::string_view::npos)
       builder_.fail("not a text file: binary data at byte " + std::to_string(at) +
                     " (binary OFF is not supported)");
-    std::string_view rest = nextContentLine("the OFF keyword");
+    if (text::endsLinesWithCarriageReturns(text_)) builder_.fail(text::carriageReturnMessage());
+    const std::string_view first = nextContentLine("the OFF keyword");
+    std::string_view rest = first;
     const std::string_view keyword = text::nextToken(rest);
-    readKeyword(keyword);
-    if (text::trim(rest).empty()) rest = nextContentLine("the vertex and face counts");
+    std::int64_t number = 0;
+    if (text::parseNumber(keyword, number)) {
+      rest = first; // Geomview's OFF makes the keyword optional: the counts come first
+    } else {
+      readKeyword(keyword);
+      if (text::trim(rest).empty()) rest = nextContentLine("the vertex and face counts");
+    }
     const std::int64_t vertexCount = count(rest, "vertex"), faceCount = count(rest, "face");
     const long countLine = lines_.lineNumber();
 
@@ -127,9 +134,22 @@ private:
   std::int64_t count(std::string_view& rest, const char* what) {
     const std::string_view token = text::nextToken(rest);
     std::int64_t value = 0;
-    if (!text::parseNumber(token, value) || value < 0)
+    if (!text::parseNumber(token, value) || value < 0) {
+      // A count too big for 64 bits is still a count: say so, not "malformed".
+      const bool digits = token.size() > 15 && std::all_of(token.begin(), token.end(), [](char c) {
+                            return c >= '0' && c <= '9';
+                          });
+      if (digits) {
+        const bool vertices = std::string_view(what) == "vertex";
+        const Limits& limits = builder_.options().limits;
+        builder_.fail("too large: " + std::string(token) + (vertices ? " vertices" : " faces") +
+                          ", limit " +
+                          std::to_string(vertices ? limits.maxVertices : limits.maxFaces),
+                      line_);
+      }
       builder_.fail(std::string("expected the ") + what + " count, found " + text::quoted(token),
                     line_);
+    }
     return value;
   }
 

@@ -136,6 +136,12 @@ Header parseHeader(std::string_view bytes, const HeaderErrors& builder) {
         header.encoding = Encoding::BigEndian;
       else
         builder.fail("unknown PLY format " + text::quoted(format), lineNumber);
+      // Version 1.0 is the only one there is; another is a file this reader cannot know.
+      const std::string_view version = text::nextToken(rest);
+      if (!version.empty() && version != "1.0" && version != "1")
+        builder.fail("PLY version " + text::quoted(version) + " is not supported; Mensura reads "
+                     "version 1.0",
+                     lineNumber);
       haveFormat = true;
     } else if (keyword == "element") {
       Element element;
@@ -174,7 +180,12 @@ Header parseHeader(std::string_view bytes, const HeaderErrors& builder) {
       property.type = *type;
       property.name = std::string(text::nextToken(rest));
       if (property.name.empty()) builder.fail("property without a name", lineNumber);
-      header.elements.back().properties.push_back(std::move(property));
+      Element& element = header.elements.back();
+      if (element.find(property.name) >= 0)
+        builder.fail("property '" + property.name + "' is declared twice in element '" +
+                         element.name + "'",
+                     lineNumber);
+      element.properties.push_back(std::move(property));
     } else {
       builder.fail("unknown header line starting with " + text::quoted(keyword), lineNumber);
     }
@@ -536,7 +547,7 @@ public:
   bool atEnd() {
     while (position_ < data_.size() &&
            (data_[position_] == '\n' || text::isBlank(data_[position_])))
-      ++position_;
+      if (data_[position_++] == '\n') ++line_;
     return position_ >= data_.size();
   }
 
@@ -599,6 +610,150 @@ void readElementAscii(AsciiReader& in, const Element& element, const Layout& lay
   }
 }
 
+// ---- when the data does not fit the header -------------------------------------------------
+// A header whose counts or byte order do not match its data makes the reader fail somewhere
+// later ("face 0 refers to vertex 33554432"). These look for the cause once a read has failed,
+// so that the message names it.
+
+// Binary: the bytes a record of `element` takes, if all its properties are fixed-size; for the
+// face element, a triangle (a list of three indices) is assumed.
+std::optional<std::size_t> recordBytes(const Element& element, const Layout& layout) {
+  std::size_t bytes = 0;
+  for (std::size_t p = 0; p < element.properties.size(); ++p) {
+    const Property& property = element.properties[p];
+    if (!property.isList) {
+      bytes += sizeOf(property.type);
+    } else if (&element == layout.face && static_cast<int>(p) == layout.indices) {
+      bytes += sizeOf(property.countType) + 3 * sizeOf(property.type);
+    } else {
+      return std::nullopt;
+    }
+  }
+  return bytes;
+}
+
+// The vertex count the data's size implies when every other count is right and the faces are
+// triangles, if that is another count than the header's.
+std::optional<std::uint64_t> impliedVertexCount(const Header& header, const Layout& layout,
+                                                std::string_view data) {
+  std::uint64_t others = 0;
+  std::optional<std::size_t> vertexBytes;
+  for (const Element& element : header.elements) {
+    const std::optional<std::size_t> record = recordBytes(element, layout);
+    if (!record) return std::nullopt;
+    if (&element == layout.vertex)
+      vertexBytes = record;
+    else
+      others += element.count * *record;
+  }
+  if (!vertexBytes || *vertexBytes == 0 || others > data.size()) return std::nullopt;
+  const std::uint64_t rest = data.size() - others;
+  if (rest % *vertexBytes != 0 || rest / *vertexBytes == layout.vertex->count) return std::nullopt;
+  return rest / *vertexBytes;
+}
+
+// Binary: the first face's indices, read at the offset the header implies, in the header's byte
+// order and swapped; a byte order that is wrong shows as indices in range only when swapped.
+bool facesFitOnlySwapped(const Header& header, const Layout& layout, std::string_view data,
+                         bool swap) {
+  std::uint64_t offset = 0;
+  for (const Element& element : header.elements) {
+    if (&element == layout.face) break;
+    const std::optional<std::size_t> record = recordBytes(element, layout);
+    if (!record) return false;
+    offset += element.count * *record;
+  }
+  const Element& face = *layout.face;
+  for (int p = 0; p < layout.indices; ++p) {
+    if (face.properties[static_cast<std::size_t>(p)].isList) return false;
+    offset += sizeOf(face.properties[static_cast<std::size_t>(p)].type);
+  }
+  const Property& list = face.properties[static_cast<std::size_t>(layout.indices)];
+  const std::size_t countBytes = sizeOf(list.countType), indexBytes = sizeOf(list.type);
+  if (indexBytes == 1 || offset + countBytes > data.size()) return false;
+  const std::int64_t asHeader = loadInteger(data.data() + offset, list.countType, swap);
+  const std::int64_t asSwapped = loadInteger(data.data() + offset, list.countType, !swap);
+  const auto inRange = [&](std::int64_t count, bool order) {
+    if (count < 3 || count > 64 || offset + countBytes + count * indexBytes > data.size())
+      return false;
+    for (std::int64_t k = 0; k < count; ++k) {
+      const std::int64_t index =
+          loadInteger(data.data() + offset + countBytes + k * indexBytes, list.type, order);
+      if (index < 0 || static_cast<std::uint64_t>(index) >= layout.vertex->count) return false;
+    }
+    return true;
+  };
+  return !inRange(asHeader, swap) && inRange(asSwapped, !swap);
+}
+
+std::optional<std::string> binaryMismatch(const Header& header, const Layout& layout,
+                                          std::string_view data, bool swap) {
+  if (facesFitOnlySwapped(header, layout, data, swap))
+    return std::string("the data is in the other byte order than the header's 'format ") +
+           (header.encoding == Encoding::LittleEndian ? "binary_little_endian"
+                                                      : "binary_big_endian") +
+           "' says: the first face's vertex indices are out of range as written, and in range "
+           "byte-swapped";
+  if (const auto vertices = impliedVertexCount(header, layout, data))
+    return "the header announces " + std::to_string(layout.vertex->count) +
+           " vertices (line " + std::to_string(layout.vertex->line) + "), but the data's " +
+           std::to_string(data.size()) + " bytes hold " + std::to_string(*vertices) +
+           " vertices and " + std::to_string(layout.face->count) + " triangles";
+  return std::nullopt;
+}
+
+// ASCII: one vertex per line of its properties' numbers; a face line is a count k and k
+// indices. Counts the vertex lines that follow the header.
+std::optional<std::string> asciiMismatch(const Header& header, const Layout& layout,
+                                         std::string_view data) {
+  const Element& vertex = *layout.vertex;
+  if (header.elements.front().name != "vertex" || !vertex.fixedSize()) return std::nullopt;
+  const auto classify = [&](std::string_view line, bool& isVertex, bool& isFace) {
+    std::size_t tokens = 0;
+    bool numbers = true;
+    std::int64_t first = -1;
+    for (std::string_view t = text::nextToken(line); !t.empty(); t = text::nextToken(line)) {
+      double value = 0;
+      if (!text::parseNumber(t, value)) numbers = false;
+      if (tokens == 0 && !text::parseNumber(t, first)) first = -1;
+      ++tokens;
+    }
+    isFace = first >= 0 && static_cast<std::size_t>(first) + 1 == tokens;
+    isVertex = numbers && tokens == vertex.properties.size() && !isFace;
+  };
+  text::LineScanner lines(data, header.dataLine);
+  std::string_view line;
+  std::uint64_t vertexLines = 0;
+  long firstOther = 0;
+  bool otherIsFace = false;
+  while (lines.next(line)) {
+    if (text::trim(line).empty()) continue;
+    bool isVertex = false, isFace = false;
+    classify(line, isVertex, isFace);
+    if (!isVertex) {
+      firstOther = lines.lineNumber();
+      otherIsFace = isFace;
+      break;
+    }
+    ++vertexLines;
+  }
+  const std::string announced = "the header announces " + std::to_string(vertex.count) +
+                                " vertices (line " + std::to_string(vertex.line) + ")";
+  if (vertexLines > vertex.count)
+    return announced + ", but " + std::to_string(vertexLines) +
+           " lines of vertex data follow it: the faces are read from vertex lines";
+  if (vertexLines < vertex.count && otherIsFace)
+    return announced + ", but only " + std::to_string(vertexLines) +
+           " lines of vertex data follow it (line " + std::to_string(firstOther) +
+           " starts the faces)";
+  return std::nullopt;
+}
+
+std::string counts(const Layout& layout) {
+  return std::to_string(layout.vertex->count) + " vertices, " +
+         std::to_string(layout.face->count) + " faces";
+}
+
 // ---- writing --------------------------------------------------------------------------------
 
 template <class T> void store(std::string& out, std::size_t& at, T value, bool swap) {
@@ -633,9 +788,12 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
                      const MeshReadOptions& options) {
   const HeaderErrors headerErrors(source);
   if (bytes.empty()) headerErrors.fail("empty file");
+  if (text::endsLinesWithCarriageReturns(bytes)) headerErrors.fail(text::carriageReturnMessage());
   const Header header = parseHeader(bytes, headerErrors);
   const Layout layout = findLayout(header, headerErrors);
   const bool ascii = header.encoding == Encoding::Ascii;
+  const bool swap =
+      (header.encoding == Encoding::BigEndian) != (std::endian::native == std::endian::big);
   MeshBuilder builder(source, options, ascii);
 
   // Refuse absurd sizes and obviously truncated files before allocating anything.
@@ -660,9 +818,12 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
                             std::to_string(data.size()) + " bytes of data",
                         element.line);
     minimumBytes += element.count * record;
-    if (minimumBytes > data.size() + 1)
+    if (minimumBytes > data.size() + 1) {
+      if (!ascii)
+        if (const auto cause = binaryMismatch(header, layout, data, swap)) headerErrors.fail(*cause);
       headerErrors.fail("truncated: the header announces more data than the file holds (" +
                         std::to_string(data.size()) + " bytes)");
+    }
   }
   builder.reserve(static_cast<std::size_t>(layout.vertex->count),
                   static_cast<std::size_t>(layout.face->count));
@@ -670,24 +831,44 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
   VertexColors colors;
   if (ascii) {
     AsciiReader in(data, header.dataLine, builder);
-    for (const Element& element : header.elements)
-      readElementAscii(in, element, layout, builder, colors);
-    MeshContents contents = builder.finish(std::move(colors));
-    if (!in.atEnd()) contents.report.warnings.push_back("ignored data after the last element");
-    return contents;
+    try {
+      for (const Element& element : header.elements)
+        readElementAscii(in, element, layout, builder, colors);
+    } catch (const InputError&) {
+      if (const auto cause = asciiMismatch(header, layout, data))
+        headerErrors.fail(*cause, layout.vertex->line);
+      throw;
+    }
+    if (!in.atEnd()) {
+      if (const auto cause = asciiMismatch(header, layout, data))
+        headerErrors.fail(*cause, layout.vertex->line);
+      headerErrors.fail("more data follows the last element: the header's counts (" +
+                            counts(layout) + ") are lower than the data's",
+                        in.line());
+    }
+    return builder.finish(std::move(colors));
   }
-  const bool swap =
-      (header.encoding == Encoding::BigEndian) != (std::endian::native == std::endian::big);
   BinaryReader in(data, swap, builder);
-  for (const Element& element : header.elements) {
-    if (&element == layout.vertex)
-      readVerticesBinary(in, layout, builder, colors);
-    else if (&element == layout.face)
-      readFacesBinary(in, layout, builder);
-    else
-      skipElementBinary(in, element, builder);
+  try {
+    for (const Element& element : header.elements) {
+      if (&element == layout.vertex)
+        readVerticesBinary(in, layout, builder, colors);
+      else if (&element == layout.face)
+        readFacesBinary(in, layout, builder);
+      else
+        skipElementBinary(in, element, builder);
+    }
+  } catch (const InputError&) {
+    if (const auto cause = binaryMismatch(header, layout, data, swap)) headerErrors.fail(*cause);
+    throw;
   }
   const std::size_t trailing = in.remaining();
+  const std::optional<std::size_t> faceRecord = recordBytes(*layout.face, layout);
+  if (trailing > 0 && (!faceRecord || trailing >= *faceRecord)) {
+    if (const auto cause = binaryMismatch(header, layout, data, swap)) headerErrors.fail(*cause);
+    headerErrors.fail(std::to_string(trailing) + " bytes follow the last element: the header's "
+                      "counts (" + counts(layout) + ") are lower than the data's");
+  }
   MeshContents contents = builder.finish(std::move(colors));
   if (trailing > 0)
     contents.report.warnings.push_back("ignored " + std::to_string(trailing) +

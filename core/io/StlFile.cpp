@@ -62,6 +62,13 @@ void readBinary(std::string_view bytes, MeshBuilder& builder, Soup& soup) {
     builder.fail("truncated: the header announces " + std::to_string(count) + " triangles (" +
                  std::to_string(needed) + " bytes), but the file has " +
                  std::to_string(bytes.size()) + " bytes");
+  // More data than announced is a wrong count, not padding: it would drop the last triangles.
+  if (bytes.size() - needed >= binaryTriangleBytes)
+    builder.fail("the header announces " + std::to_string(count) + " triangles (" +
+                 std::to_string(needed) + " bytes), but the file has " +
+                 std::to_string(bytes.size()) + " bytes, room for " +
+                 std::to_string((bytes.size() - binaryHeaderBytes) / binaryTriangleBytes) +
+                 " triangles");
   soup.corners.resize(9 * std::size_t{count});
   soup.places.resize(count);
   for (std::uint32_t t = 0; t < count; ++t) {
@@ -78,6 +85,7 @@ void readBinary(std::string_view bytes, MeshBuilder& builder, Soup& soup) {
 
 void readAscii(std::string_view text, MeshBuilder& builder, Soup& soup,
                std::vector<std::string>& warnings) {
+  if (text::endsLinesWithCarriageReturns(text)) builder.fail(text::carriageReturnMessage());
   text::LineScanner lines(text);
   std::string_view line;
   enum class State { Outside, InSolid, InFacet, InLoop } state = State::Outside;
@@ -92,6 +100,13 @@ void readAscii(std::string_view text, MeshBuilder& builder, Soup& soup,
     const auto expect = [&](State wanted, const char* what) {
       if (state != wanted) builder.fail("unexpected " + text::quoted(keyword) + " " + what, number);
     };
+    // What may follow a keyword on its line: nothing, unless said otherwise.
+    const auto nothingAfter = [&](std::string_view tail) {
+      if (!text::trim(tail).empty())
+        builder.fail("unexpected " + text::quoted(text::trim(tail)) + " after " +
+                         text::quoted(keyword),
+                     number);
+    };
     if (equalsIgnoringCase(keyword, "solid")) {
       expect(State::Outside, "inside a solid");
       state = State::InSolid;
@@ -100,11 +115,27 @@ void readAscii(std::string_view text, MeshBuilder& builder, Soup& soup,
       state = State::InFacet;
       facetHasLoop = false;
       facetLine = number;
+      if (!text::trim(rest).empty()) { // "facet normal NX NY NZ" (some writers leave it out)
+        if (!equalsIgnoringCase(text::nextToken(rest), "normal"))
+          builder.fail("expected 'facet normal NX NY NZ', found " + text::quoted(text::trim(line)),
+                       number);
+        for (int k = 0; k < 3; ++k) {
+          double value = 0;
+          if (!text::parseNumber(text::nextToken(rest), value))
+            builder.fail("expected 'facet normal NX NY NZ', found " +
+                             text::quoted(text::trim(line)),
+                         number);
+        }
+        nothingAfter(rest);
+      }
       if (soup.places.size() >= builder.options().limits.maxFaces)
         builder.checkCounts(0, soup.places.size() + 1);
     } else if (equalsIgnoringCase(keyword, "outer")) {
       expect(State::InFacet, "outside a facet");
       if (facetHasLoop) builder.fail("facet has a second 'outer loop'; a facet is one triangle", number);
+      if (!equalsIgnoringCase(text::nextToken(rest), "loop"))
+        builder.fail("expected 'outer loop', found " + text::quoted(text::trim(line)), number);
+      nothingAfter(rest);
       state = State::InLoop;
       cornersInLoop = 0;
     } else if (equalsIgnoringCase(keyword, "vertex")) {
@@ -119,8 +150,10 @@ void readAscii(std::string_view text, MeshBuilder& builder, Soup& soup,
                        number);
         soup.corners.push_back(value);
       }
+      nothingAfter(rest);
     } else if (equalsIgnoringCase(keyword, "endloop")) {
       expect(State::InLoop, "outside an 'outer loop'");
+      nothingAfter(rest);
       if (cornersInLoop != 3)
         builder.fail("facet has " + std::to_string(cornersInLoop) +
                          " vertices; a face needs exactly three in STL",
@@ -129,6 +162,7 @@ void readAscii(std::string_view text, MeshBuilder& builder, Soup& soup,
       facetHasLoop = true;
     } else if (equalsIgnoringCase(keyword, "endfacet")) {
       expect(State::InFacet, "outside a facet or before 'endloop'");
+      nothingAfter(rest);
       if (!facetHasLoop) builder.fail("facet without an 'outer loop'", number);
       soup.places.push_back(facetLine);
       state = State::InSolid;

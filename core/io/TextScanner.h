@@ -27,6 +27,20 @@ inline std::size_t findBinaryByte(std::string_view text, std::size_t window = 40
   return std::string_view::npos;
 }
 
+// True when the text's first line break is a lone carriage return (the line endings of classic
+// Mac OS), which the line scanner would not split: the whole file would read as one line.
+inline bool endsLinesWithCarriageReturns(std::string_view text) {
+  const std::size_t at = text.find_first_of("\r\n");
+  return at != std::string_view::npos && text[at] == '\r' &&
+         (at + 1 == text.size() || text[at + 1] != '\n');
+}
+
+// The message for such a text.
+inline const char* carriageReturnMessage() {
+  return "ends its lines with a carriage return alone (classic Mac OS); Mensura reads LF or "
+         "CRLF line endings: convert the file, e.g. with tr '\\r' '\\n'";
+}
+
 // Splits text into lines; a trailing '\r' (CRLF files) is dropped. Line numbers are 1-based.
 class LineScanner {
 public:

@@ -131,6 +131,16 @@ private slots:
     QCOMPARE(parseError(text.toStdString()), message);
   }
 
+  // Text a spreadsheet saves as "Unicode" and other binary data: refused in a whole message.
+  void refusesUtf16AndNulBytes() {
+    QCOMPARE(parseError(std::string("\xFF\xFEs\0t\0\n\0", 8)),
+             QString("in.csv: is UTF-16 text; save it as UTF-8 CSV (comma separated)"));
+    QCOMPARE(parseError(std::string("s\0t\0", 4)),
+             QString("in.csv: is UTF-16 text; save it as UTF-8 CSV (comma separated)"));
+    const QString nul = parseError(std::string("id,stature\n1,17\0" "55\n", 17));
+    QCOMPARE(nul, QString("in.csv:2: has a NUL byte (byte 15): not a text CSV file"));
+  }
+
   void enforcesSizeLimit() {
     Limits limits;
     limits.maxFileBytes = 8;
