@@ -1,10 +1,12 @@
 #include "core/population/makehuman/MorphTarget.h"
 
 #include "core/common/InputError.h"
-#include "core/common/Limits.h"
+#include "core/common/NumberText.h"
+#include "core/io/FileBytes.h"
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <memory>
@@ -44,7 +46,8 @@ template <class T> bool parseNumber(std::string_view s, T& value) {
 
 } // namespace
 
-MorphTarget parseMorphTarget(std::string_view text, const std::string& source, int vertexCount) {
+MorphTarget parseMorphTarget(std::string_view text, const std::string& source, int vertexCount,
+                             const MorphTargetLimits& limits) {
   MorphTarget target;
   long lineNumber = 0;
   long previous = -1;
@@ -74,10 +77,17 @@ MorphTarget parseMorphTarget(std::string_view text, const std::string& source, i
                        lineNumber);
     previous = index;
     double d[3];
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 3; ++k) {
       if (!parseNumber(f[1 + k], d[k]) || !std::isfinite(d[k]))
         throw InputError(source, "offset '" + std::string(f[1 + k]) + "' is not a finite number",
                          lineNumber);
+      if (std::abs(d[k]) > limits.maxOffset)
+        throw InputError(source,
+                         "offset '" + std::string(f[1 + k]) + "' is out of range: a target " +
+                             "moves a vertex by at most " + shortNumber(limits.maxOffset) +
+                             " units of the base mesh (a body about 17 units tall)",
+                         lineNumber);
+    }
     if (index >= vertexCount) continue;
     target.indices.push_back(static_cast<int>(index));
     target.offsets.emplace_back(static_cast<float>(d[0]), static_cast<float>(d[1]),
@@ -86,14 +96,23 @@ MorphTarget parseMorphTarget(std::string_view text, const std::string& source, i
   return target;
 }
 
-MorphTarget readMorphTarget(const std::filesystem::path& path, int vertexCount) {
+MorphTarget readMorphTarget(const std::filesystem::path& path, int vertexCount,
+                            const MorphTargetLimits& limits) {
   const std::string source = path.string();
+  ReadableFile opened(path); // a FIFO or a folder is refused here, before zlib could block on it
+  const std::size_t fileBytes = opened.size();
   struct Closer {
     void operator()(gzFile f) const { gzclose(f); }
   };
-  // gzopen reads plain files unchanged, so one path serves ".target" and ".target.gz".
-  const std::unique_ptr<gzFile_s, Closer> file(gzopen(source.c_str(), "rb"));
+  // gzdopen reads plain files unchanged, so one path serves ".target" and ".target.gz".
+  const std::unique_ptr<gzFile_s, Closer> file(gzdopen(opened.descriptor(), "rb"));
   if (!file) throw InputError(source, "cannot open the target file");
+  opened.release(); // gzclose closes it now
+  const double byRatio =
+      std::max(static_cast<double>(limits.ratioFloor), limits.maxRatio * static_cast<double>(fileBytes));
+  const std::size_t bound = byRatio >= static_cast<double>(limits.maxBytes)
+                                ? limits.maxBytes
+                                : static_cast<std::size_t>(byRatio);
   std::string text;
   char buffer[1 << 16];
   for (;;) {
@@ -112,11 +131,17 @@ MorphTarget readMorphTarget(const std::filesystem::path& path, int vertexCount) 
       break;
     }
     text.append(buffer, static_cast<std::size_t>(n));
-    if (text.size() > defaultLimits.maxFileBytes)
-      throw InputError(source, "too large (over " + std::to_string(defaultLimits.maxFileBytes) +
-                                   " bytes decompressed)");
+    if (text.size() > bound)
+      throw InputError(source,
+                       bound == limits.maxBytes
+                           ? "too large: more than " + std::to_string(limits.maxBytes) +
+                                 " bytes decompressed, the limit for a target"
+                           : "too large: decompresses to more than " + std::to_string(bound) +
+                                 " bytes from " + std::to_string(fileBytes) + " (more than " +
+                                 shortNumber(limits.maxRatio) +
+                                 " times its size; a real target compresses about 3 times)");
   }
-  return parseMorphTarget(text, source, vertexCount);
+  return parseMorphTarget(text, source, vertexCount, limits);
 }
 
 std::filesystem::path findTargetFile(const std::filesystem::path& targetsDir,
@@ -124,7 +149,7 @@ std::filesystem::path findTargetFile(const std::filesystem::path& targetsDir,
   std::error_code ec;
   for (const char* ext : {".target", ".target.gz"}) {
     std::filesystem::path p = targetsDir / (name + ext);
-    if (std::filesystem::is_regular_file(p, ec)) return p;
+    if (std::filesystem::exists(p, ec)) return p; // a FIFO or a folder is refused when read
   }
   return {};
 }

@@ -9,6 +9,8 @@
 
 #include <fstream>
 
+#include <sys/stat.h>
+
 using namespace mensura;
 using namespace mensura::makehuman;
 
@@ -75,6 +77,10 @@ private slots:
     QTest::newRow("offset text") << "1 0 x 0\n" << 1 << "offset 'x'";
     QTest::newRow("nan") << "1 0 0 nan\n" << 1 << "offset 'nan'";
     QTest::newRow("inf") << "1 inf 0 0\n" << 1 << "offset 'inf'";
+    QTest::newRow("float overflow") << "# h\n1 0 1e300 0\n" << 2
+                                    << "offset '1e300' is out of range: a target moves a vertex by "
+                                       "at most 1000 units";
+    QTest::newRow("absurd") << "1 0 0 -1001\n" << 1 << "offset '-1001' is out of range";
     QTest::newRow("repeated index") << "1 0 0 0\n1 0 0 0\n" << 2 << "does not increase";
     QTest::newRow("decreasing index") << "5 0 0 0\n# c\n4 0 0 0\n" << 3 << "does not increase";
   }
@@ -148,6 +154,51 @@ private slots:
     QCOMPARE(findTargetFile(root, "measure/m"), root / "measure/m.target.gz");
     std::ofstream(root / "measure/m.target") << "1 0 0 0\n";
     QCOMPARE(findTargetFile(root, "measure/m"), root / "measure/m.target");
+  }
+
+  // A gzip bomb is stopped by the ratio long before the size limit, and past the size limit in
+  // any case; with small limits here, the defaults' cases are in tests/app.
+  void boundsWhatATargetCanHold() {
+    QTemporaryDir dir;
+    const std::filesystem::path bomb = dir.filePath("bomb.target.gz").toStdString();
+    writeGz(bomb, std::string(3'000'000, ' ')); // 3 MB of blanks, a few kB compressed
+    MorphTargetLimits limits;
+    limits.ratioFloor = 1000;
+    try {
+      readMorphTarget(bomb, 10, limits);
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("too large: decompresses to more than"), e.what());
+      QVERIFY2(QString(e.what()).contains("more than 100 times its size"), e.what());
+    }
+    std::string text;
+    for (int i = 0; i < 5000; ++i)
+      text += std::to_string(i) + " 0.123 -0.456 0.789\n"; // compresses a few times only
+    const std::filesystem::path big = dir.filePath("big.target.gz").toStdString();
+    writeGz(big, text);
+    QCOMPARE(readMorphTarget(big, 10000).indices.size(), std::size_t{5000});
+    limits = {};
+    limits.maxBytes = 50'000;
+    try {
+      readMorphTarget(big, 10000, limits);
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("too large: more than 50000 bytes decompressed"), e.what());
+    }
+  }
+
+  void refusesAFifoAtOnce() {
+    QTemporaryDir dir;
+    const std::filesystem::path fifo = dir.filePath("pipe.target").toStdString();
+    QCOMPARE(::mkfifo(fifo.c_str(), 0600), 0);
+    try {
+      readMorphTarget(fifo, 10);
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("is a FIFO"), e.what());
+    }
+    // Found, so that it is refused rather than reported missing.
+    QCOMPARE(findTargetFile(dir.path().toStdString(), "pipe"), fifo);
   }
 };
 
