@@ -1,6 +1,7 @@
 #include "ui/Design.h"
 
 #include "core/io/Json.h"
+#include "core/io/PredictionParametersJson.h"
 
 namespace mensura::ui {
 
@@ -10,23 +11,11 @@ bool operator==(const Design& a, const Design& b) {
          p.l == q.l && p.lambda == q.lambda && p.s == q.s && p.maxIterations == q.maxIterations;
 }
 
-const char* toString(Method method) {
-  switch (method) {
-  case Method::FeatureAnalysis:
-    return "fa";
-  case Method::Pca:
-    return "pca";
-  case Method::Full:
-    return "full";
-  }
-  return "full";
-}
-
-std::optional<Method> methodFromString(const std::string& text) {
-  for (const Method m : {Method::FeatureAnalysis, Method::Pca, Method::Full})
-    if (text == toString(m)) return m;
-  return std::nullopt;
-}
+namespace {
+// The parameters a design keeps: the ones the designer's panel edits.
+const std::initializer_list<std::string_view> designParameters = {"method", "l", "lambda", "s",
+                                                                  "maxIterations"};
+} // namespace
 
 JsonValue designToJson(const Design& design) {
   JsonValue root = JsonValue::object();
@@ -34,13 +23,7 @@ JsonValue designToJson(const Design& design) {
   root.set("version", designFormatVersion);
   root.set("model", design.model);
   root.set("unit", render::symbol(design.unit));
-  JsonValue parameters = JsonValue::object();
-  parameters.set("method", toString(design.parameters.method));
-  parameters.set("l", design.parameters.l);
-  parameters.set("lambda", design.parameters.lambda);
-  parameters.set("s", design.parameters.s);
-  parameters.set("maxIterations", design.parameters.maxIterations);
-  root.set("parameters", std::move(parameters));
+  root.set("parameters", predictionParametersToJson(design.parameters, designParameters));
   JsonValue targets = JsonValue::object();
   for (const auto& [name, value] : design.targets)
     targets.set(name, value);
@@ -61,16 +44,8 @@ Design designFromJson(const JsonDocument& document) {
   if (const auto model = root.find("model")) design.model = model->asString();
   if (const auto unit = root.find("unit"))
     design.unit = *render::lengthUnitFromString(unit->asOneOf({"mm", "cm", "in"}));
-  if (const auto p = root.find("parameters")) {
-    p->allowOnly({"method", "l", "lambda", "s", "maxIterations"});
-    PredictionParameters& out = design.parameters;
-    if (const auto m = p->find("method"))
-      out.method = *methodFromString(m->asOneOf({"fa", "pca", "full"}));
-    if (const auto l = p->find("l")) out.l = l->asNumber(0.1, 100.0);
-    if (const auto lambda = p->find("lambda")) out.lambda = lambda->asNumber(0.0, 1e6);
-    if (const auto s = p->find("s")) out.s = s->asInt(1, 100);
-    if (const auto it = p->find("maxIterations")) out.maxIterations = it->asInt(1, 1000000);
-  }
+  if (const auto p = root.find("parameters"))
+    readPredictionParameters(*p, designParameters, design.parameters);
   if (const auto targets = root.find("targets")) {
     for (const auto& [name, value] : targets->members()) {
       const double mm = value.asNumber();

@@ -8,6 +8,7 @@
 //    "targets": {"stature": 1755, "waist_circumference": 820}}
 
 #include "core/fit/Prediction.h"
+#include "core/fit/PredictionParameterTable.h" // the method names, for the users of designs
 #include "render/Unit.h"
 
 #include <filesystem>
@@ -33,12 +34,10 @@ struct Design {
   friend bool operator==(const Design&, const Design&);
 };
 
-const char* toString(Method method); // "fa", "pca", "full"
-std::optional<Method> methodFromString(const std::string& text);
-
 JsonValue designToJson(const Design& design);
 // Throws InputError naming the document's source, the line and what is wrong (unknown format,
-// a newer version, a target that is not a positive number, a parameter out of range).
+// a newer version, a target that is not a positive number, a parameter outside the range of
+// core/fit/PredictionParameterTable.h).
 Design designFromJson(const JsonDocument& document);
 
 void writeDesignFile(const std::filesystem::path& path, const Design& design);

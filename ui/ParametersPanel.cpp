@@ -1,5 +1,7 @@
 #include "ui/ParametersPanel.h"
 
+#include "core/fit/PredictionParameterTable.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -11,6 +13,19 @@
 namespace mensura::ui {
 
 namespace {
+// The range, the unit and the help of a parameter from the one table the predictor checks.
+const ParameterRange& rowOf(const char* name) {
+  return *findParameterRange(name);
+}
+
+template <class Box> void applyRange(Box* box, const char* name) {
+  const ParameterRange& row = rowOf(name);
+  using Value = decltype(box->minimum()); // int for QSpinBox, double for QDoubleSpinBox
+  box->setRange(static_cast<Value>(row.min), static_cast<Value>(row.max));
+  box->setToolTip(QString::fromUtf8(row.help) + " (" + QString::fromStdString(row.rangeText()) +
+                  ")");
+}
+
 QLabel* explanation(const QString& text, QWidget* parent) {
   auto* label = new QLabel(text, parent);
   label->setWordWrap(true);
@@ -42,7 +57,7 @@ ParametersPanel::ParametersPanel(DesignSession& session, QWidget* parent)
                            this));
 
   l_ = new QDoubleSpinBox(this);
-  l_->setRange(0.5, 10.0);
+  applyRange(l_, "l");
   l_->setSingleStep(0.5);
   l_->setDecimals(1);
   l_->setSuffix(tr(" SD"));
@@ -53,7 +68,7 @@ ParametersPanel::ParametersPanel(DesignSession& session, QWidget* parent)
                            this));
 
   lambda_ = new QDoubleSpinBox(this);
-  lambda_->setRange(0.0, 1.0);
+  applyRange(lambda_, "lambda");
   lambda_->setSingleStep(0.05);
   lambda_->setDecimals(3);
   form->addRow(tr("Smoothness \u03bb (default %1)").arg(defaults.lambda), lambda_);
@@ -63,14 +78,14 @@ ParametersPanel::ParametersPanel(DesignSession& session, QWidget* parent)
                            this));
 
   s_ = new QSpinBox(this);
-  s_->setRange(1, 10);
+  applyRange(s_, "s");
   form->addRow(tr("Relinearisations s (default %1)").arg(defaults.s), s_);
   form->addRow(explanation(tr("How often geodesic paths and circumference hulls are recomputed "
                               "on the changing body within each stage."),
                            this));
 
   iterations_ = new QSpinBox(this);
-  iterations_->setRange(1, 10000);
+  applyRange(iterations_, "maxIterations");
   form->addRow(tr("Iteration limit (default %1)").arg(defaults.maxIterations), iterations_);
   form->addRow(explanation(tr("The most optimiser iterations per relinearisation."), this));
 

@@ -9,8 +9,10 @@
 // inferred. With --model, a trained model instead, with targets from its training rows.
 #include "Benchmark.h"
 #include "CommandLine.h"
+#include "PredictionOptions.h"
 
 #include "core/common/ThreadCpuTime.h"
+#include "core/fit/PredictionParameterTable.h"
 #include "core/fit/Predictor.h"
 #include "core/io/ModelFile.h"
 #include "core/io/TrainingSetFile.h"
@@ -212,10 +214,9 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
               heldOut, set.name.c_str(), set.subjects.size(), model->measurementCount(), p.l,
               p.lambda, p.s);
   std::printf("%-6s %-14s %6s %10s %10s\n", "method", "kind", "n", "mean", "max");
-  const char* names[] = {"fa", "pca", "full"};
   for (const auto& [key, s] : stats)
-    std::printf("%-6s %-14s %6d %10.4f %10.4f\n", names[key.first], key.second.c_str(), s.n,
-                s.sum / s.n, s.max);
+    std::printf("%-6s %-14s %6d %10.4f %10.4f\n", toString(Method(key.first)), key.second.c_str(),
+                s.n, s.sum / s.n, s.max);
   std::printf("\nfull worse than fa for %d of %d (subject, measurement) pairs\n", fullWorse,
               pairs);
   const auto& definitions = model->measurementSet.measurements;
@@ -227,7 +228,7 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
     std::vector<Pair>& all = byMethod[std::size_t(m)];
     std::sort(all.begin(), all.end(),
               [](const Pair& a, const Pair& b) { return a.error > b.error; });
-    std::printf("\n%s, largest (subject, measurement) errors (mm):\n", names[int(m)]);
+    std::printf("\n%s, largest (subject, measurement) errors (mm):\n", toString(m));
     for (std::size_t i = 0; i < std::min<std::size_t>(4, all.size()); ++i)
       std::printf("  subject %s %-32s %9.4f\n", heldOutIds[std::size_t(all[i].subject)].c_str(),
                   definitions[all[i].measurement].name.c_str(), all[i].error);
@@ -255,22 +256,16 @@ int runBenchPipeline(int argc, char** argv) {
       .option("measurements", "K1,K2,..", "measurements given (of 30; the rest inferred)",
               "5,15,30")
       .option("repeats", "R", "timed predictions per case (after one warm-up)", "5")
-      .option("solver", "gn|lbfgs", "stage-2 solver", "gn")
-      .option("method", "fa|pca|full", "stages to run", "full")
-      .flag("paper-stop", "stop by the paper's criteria (4.3) alone, as predict --paper-stop")
       .option("model", "MODEL", "time this trained model instead (targets: its training rows)")
       .option("set", "DIR", "accuracy instead of speed: train on this set without its first\n"
                             "--held-out subjects and report the errors on those, per method")
       .option("held-out", "N", "with --set: subjects held out", "20");
+  addPredictionOptions(cl);
   if (!cl.parse(argc, argv)) return 0;
   const std::vector<int> givens = integers(cl.text("measurements"), "measurements");
   const int repeats = cl.integer("repeats");
   if (repeats < 1) throw UsageError("--repeats must be at least 1");
-  PredictionParameters p;
-  p.stage2Solver = cl.text("solver") == "lbfgs" ? Stage2Solver::Lbfgs : Stage2Solver::GaussNewton;
-  const std::string method = cl.text("method");
-  p.method = method == "fa" ? Method::FeatureAnalysis : method == "pca" ? Method::Pca : Method::Full;
-  if (cl.given("paper-stop")) p.lengthTolerance = p.misfitShare = 0.0;
+  const PredictionParameters p = predictionParametersFrom(cl);
   if (cl.given("set")) return runAccuracy(cl.text("set"), cl.integer("held-out"), p);
 
   std::vector<Case> cases;
@@ -291,8 +286,7 @@ int runBenchPipeline(int argc, char** argv) {
   std::printf("stage-2 solver %s, method %s, %d timed predictions per row (medians, ms; fa,\n"
               "stage 1, stage 2 and cpu are the predicting thread's CPU time, the figure that\n"
               "holds on a busy machine; total is the wall clock)\n\n",
-              p.stage2Solver == Stage2Solver::GaussNewton ? "gauss-newton" : "lbfgs",
-              method.c_str(), repeats);
+              toString(p.stage2Solver), toString(p.method), repeats);
   std::printf("%9s %8s %4s %5s | %8s %9s %5s %9s %5s %9s %9s | %10s %7s\n", "triangles",
               "vertices", "k", "given", "fa", "stage 1", "it", "stage 2", "it", "total", "cpu",
               "cpu us/v", "train s");

@@ -6,9 +6,11 @@
 // analysis, after stage 1 and at the end, the final absolute error; the time and iterations of
 // each stage and the Mahalanobis distance of the result's projection onto the PCA space.
 #include "CommandLine.h"
+#include "PredictionOptions.h"
 #include "Subcommands.h"
 
 #include "core/common/InputError.h"
+#include "core/fit/PredictionParameterTable.h"
 #include "core/fit/Predictor.h"
 #include "core/io/CsvTable.h"
 #include "core/io/Json.h"
@@ -31,59 +33,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string shortNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
-const char* methodName(Method m) {
-  return m == Method::FeatureAnalysis ? "fa" : m == Method::Pca ? "pca" : "full";
-}
-
-PredictionParameters parameters(const CommandLine& cl) {
-  PredictionParameters p;
-  const std::string method = cl.text("method");
-  if (method == "fa") p.method = Method::FeatureAnalysis;
-  else if (method == "pca") p.method = Method::Pca;
-  else if (method == "full") p.method = Method::Full;
-  else throw UsageError("--method must be fa, pca or full, not '" + method + "'");
-  const std::string solver = cl.text("solver");
-  if (solver == "gn" || solver == "gauss-newton") p.stage2Solver = Stage2Solver::GaussNewton;
-  else if (solver == "lbfgs") p.stage2Solver = Stage2Solver::Lbfgs;
-  else throw UsageError("--solver must be gn or lbfgs, not '" + solver + "'");
-  p.l = cl.number("l");
-  if (!(p.l > 0.0)) throw UsageError("--l must be positive");
-  p.lambda = cl.number("lambda");
-  if (!(p.lambda >= 0.0 && p.lambda < 1.0)) throw UsageError("--lambda must be in [0, 1)");
-  p.s = cl.integer("s");
-  if (p.s < 1) throw UsageError("--s must be at least 1");
-  p.maxIterations = cl.integer("iterations");
-  if (p.maxIterations < 0) throw UsageError("--iterations must not be negative");
-  // Only when given, so that the defaults stay PredictionParameters' own (1e8 eps exactly).
-  const auto tolerance = [&](const char* name, double& out) {
-    if (!cl.given(name)) return;
-    out = cl.number(name);
-    if (!(out >= 0.0)) throw UsageError(std::string("--") + name + " must not be negative");
-  };
-  tolerance("gradient-tolerance", p.gradientTolerance);
-  tolerance("energy-tolerance", p.relativeEnergyTolerance);
-  tolerance("length-tolerance", p.lengthTolerance);
-  tolerance("misfit-share", p.misfitShare);
-  if (cl.given("paper-stop")) {
-    if (cl.given("length-tolerance") || cl.given("misfit-share"))
-      throw UsageError("--paper-stop turns the length test off; give it or the tolerances");
-    p.lengthTolerance = p.misfitShare = 0.0;
-  }
-  return p;
-}
-
 JsonValue reportOf(const Model& model, const PredictionParameters& p, const PredictionResult& r,
                    const std::string& source) {
   JsonValue doc = JsonValue::object();
   doc.set("model", model.name);
   doc.set("input", source);
-  doc.set("method", methodName(r.method));
+  doc.set("method", toString(r.method));
   JsonValue& par = doc.set("parameters", JsonValue::object());
   par.set("l", p.l);
   par.set("lambda", p.lambda);
@@ -93,7 +48,7 @@ JsonValue reportOf(const Model& model, const PredictionParameters& p, const Pred
   par.set("relativeEnergyTolerance", p.relativeEnergyTolerance);
   par.set("lengthTolerance", p.lengthTolerance);
   par.set("misfitShare", p.misfitShare);
-  par.set("stage2Solver", p.stage2Solver == Stage2Solver::GaussNewton ? "gauss-newton" : "lbfgs");
+  par.set("stage2Solver", toString(p.stage2Solver));
   doc.set("units", "mm");
   JsonValue& list = doc.set("measurements", JsonValue::array());
   for (std::size_t i = 0; i < r.measurements.size(); ++i) {
@@ -209,7 +164,6 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
 } // namespace
 
 int runPredict(int argc, char** argv) {
-  const PredictionParameters defaults;
   CommandLine cl("mensura-cli predict",
                  "predict a body with the given measurements (feature analysis, then the two\n"
                  "refinement stages of Wuhrer & Shu); unset measurements are inferred");
@@ -221,30 +175,12 @@ int runPredict(int argc, char** argv) {
       .option("out", "BODY", "mesh to write, .obj or .ply")
       .option("out-dir", "DIR", "with --all: folder for one mesh per row (named by subjectid)")
       .option("format", "ply|obj", "with --all: mesh format", "ply")
-      .option("method", "fa|pca|full", "feature analysis only, + stage 1, or + stage 2", "full")
-      .option("l", "L", "clamp of the normalised PCA weights, in standard deviations", "3")
-      .option("lambda", "X", "weight of the smoothness energy in stage 2, in [0, 1)", "0.1")
-      .option("s", "S", "relinearisations (paths, hulls) per stage", "3")
-      .option("iterations", "N", "iteration limit per optimisation", "100")
-      .option("solver", "gn|lbfgs", "stage 2: Gauss-Newton or the paper's L-BFGS", "gn")
-      .option("gradient-tolerance", "G",
-              "stop an optimisation once |gradient| / E(start) < G (default " +
-                  shortNumber(defaults.gradientTolerance) + ", the paper's)")
-      .option("energy-tolerance", "R",
-              "stop once the energy's relative change < R (default 1e8 machine epsilon, " +
-                  shortNumber(defaults.relativeEnergyTolerance) + ", the paper's)")
-      .option("length-tolerance", "MM",
-              "also stop once an iteration moves no given length by more than MM + "
-              "misfit-share x the largest misfit; not in the paper (default " +
-                  shortNumber(defaults.lengthTolerance) + ")")
-      .option("misfit-share", "X",
-              "see --length-tolerance (default " + shortNumber(defaults.misfitShare) + ")")
-      .flag("paper-stop", "the paper's criteria (4.3) alone: --length-tolerance 0 --misfit-share 0")
       .option("report", "R.json", "write the per-measurement and per-stage report")
       .option("threads", "N", "with --all: parallel predictions; 0 = one per core", "0")
       .flag("quiet", "print nothing but errors");
+  addPredictionOptions(cl);
   if (!cl.parse(argc, argv)) return 0;
-  const PredictionParameters p = parameters(cl);
+  const PredictionParameters p = predictionParametersFrom(cl);
   const bool fromJson = cl.given("measurements"), fromCsv = cl.given("csv");
   if (fromJson == fromCsv) throw UsageError("give either --measurements or --csv");
   if (fromCsv && cl.given("row") == cl.given("all"))

@@ -1,8 +1,11 @@
 #include "core/eval/Protocol.h"
 
+#include "core/fit/PredictionParameterTable.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -20,14 +23,26 @@ std::string Protocol::name() const {
   return out.str();
 }
 
-const char* toString(Method method) {
+namespace {
+
+// The prediction method behind each of ours; sgplvm is the evaluation's own.
+std::optional<mensura::Method> predictionMethodOf(Method method) {
   switch (method) {
-  case Method::FeatureAnalysis: return "fa";
-  case Method::Sgplvm: return "sgplvm";
-  case Method::Pca: return "pca";
-  case Method::Full: return "full";
+  case Method::FeatureAnalysis: return mensura::Method::FeatureAnalysis;
+  case Method::Pca: return mensura::Method::Pca;
+  case Method::Full: return mensura::Method::Full;
+  case Method::Sgplvm: break;
   }
-  return "?";
+  return std::nullopt;
+}
+
+constexpr const char* sgplvmName = "sgplvm";
+
+} // namespace
+
+const char* toString(Method method) {
+  if (const auto m = predictionMethodOf(method)) return mensura::toString(*m);
+  return sgplvmName;
 }
 
 namespace {
@@ -73,11 +88,16 @@ std::vector<Protocol> parseProtocols(const std::string& list) {
 std::vector<Method> parseMethods(const std::string& list) {
   std::vector<Method> out;
   for (const std::string& item : items(list, "method")) {
-    if (item == "fa") out.push_back(Method::FeatureAnalysis);
-    else if (item == "sgplvm") out.push_back(Method::Sgplvm);
-    else if (item == "pca") out.push_back(Method::Pca);
-    else if (item == "full") out.push_back(Method::Full);
-    else throw std::invalid_argument("method '" + item + "' is not fa, sgplvm, pca or full");
+    if (item == sgplvmName) {
+      out.push_back(Method::Sgplvm);
+      continue;
+    }
+    const std::optional<mensura::Method> m = methodFromString(item);
+    if (!m)
+      throw std::invalid_argument("method '" + item + "' is not " + sgplvmName + ", " +
+                                  methodList());
+    for (const Method ours : {Method::FeatureAnalysis, Method::Pca, Method::Full})
+      if (predictionMethodOf(ours) == m) out.push_back(ours);
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include "core/common/ThreadCpuTime.h"
 #include "core/fit/MeasurementEnergy.h"
+#include "core/fit/PredictionParameterTable.h"
 #include "core/fit/ShapeSpaceFit.h"
 #include "core/fit/SmoothnessEnergy.h"
 #include "core/fit/SmoothnessSolver.h"
@@ -32,15 +33,7 @@ double millisecondsSince(Clock::time_point start) {
 }
 
 void checkParameters(const PredictionParameters& p) {
-  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
-  if (!(p.l > 0.0) || !std::isfinite(p.l)) fail("l must be a positive number");
-  if (!(p.lambda >= 0.0 && p.lambda < 1.0)) fail("lambda must be in [0, 1)");
-  if (p.s < 1) fail("s must be at least 1");
-  if (p.maxIterations < 0) fail("the iteration limit must not be negative");
-  if (!(p.gradientTolerance >= 0.0) || !(p.relativeEnergyTolerance >= 0.0) ||
-      !(p.lengthTolerance >= 0.0) || !(p.misfitShare >= 0.0))
-    fail("the tolerances must not be negative");
-  if (p.stage1MeshInterval < 0) fail("the stage-1 mesh interval must not be negative");
+  checkPredictionParameters(p); // the one table of ranges, shared with the CLI, files and GUI
 }
 
 // Every measurement linearised at one shape: the report's values, the next stage's first

@@ -27,7 +27,8 @@ public:
   // targets:  in, one entry per model measurement (nullopt = infer it)
   // progress: in, called on the calling thread after each stage and iteration
   // cancel:   in, polled at least once per iteration; throws Cancelled when set
-  // Throws std::invalid_argument for a wrong targets size, a NaN or non-positive target.
+  // Throws std::invalid_argument for a wrong targets size, a NaN or non-positive target, or a
+  // parameter outside its range (PredictionParameterTable.h).
   PredictionResult predict(const Targets& targets, const PredictionParameters& parameters = {},
                            const ProgressCallback& progress = {},
                            const CancellationToken& cancel = {}) const;

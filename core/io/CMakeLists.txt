@@ -2,4 +2,5 @@ target_sources(mensura_core PRIVATE AtomicFile.cpp AtomicFolder.cpp FileBytes.cp
   MeshContents.cpp MeshFile.cpp ObjFile.cpp OffFile.cpp PlyFile.cpp StlFile.cpp TemporaryPath.cpp)
 target_sources(mensura_core PRIVATE Json.cpp CsvTable.cpp MeasurementSetFile.cpp TrainingSetFile.cpp
   UniqueFileNames.cpp)
-target_sources(mensura_core PRIVATE ModelFile.cpp MeasurementTargetsFile.cpp) # pipeline
+target_sources(mensura_core PRIVATE ModelFile.cpp MeasurementTargetsFile.cpp
+  PredictionParametersJson.cpp) # pipeline
