@@ -88,9 +88,8 @@ int runBenchLoad(int argc, char** argv) {
       .option("repeats", "N", "timed loads (after one warm-up load); the median is reported", "5");
   if (!cl.parse(argc, argv)) return 0;
   const int repeats = cl.integer("repeats");
-  const int threads = cl.integer("threads");
+  const int threads = cl.integer("threads", 0, maxThreads);
   if (repeats < 1) throw UsageError("--repeats must be at least 1");
-  if (threads < 0) throw UsageError("--threads must be 0 or more");
 
   TemporaryFolder temporary;
   fs::path dir;

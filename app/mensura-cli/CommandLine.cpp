@@ -94,6 +94,16 @@ int CommandLine::integer(const std::string& name) const {
   return result;
 }
 
+int CommandLine::integer(const std::string& name, int min, int max) const {
+  const std::string value = text(name);
+  long long result = 0;
+  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), result);
+  if (error != std::errc{} || end != value.data() + value.size() || result < min || result > max)
+    throw UsageError("--" + name + " must be a whole number from " + std::to_string(min) + " to " +
+                     std::to_string(max) + ", not '" + value + "'");
+  return static_cast<int>(result);
+}
+
 std::string CommandLine::help() const {
   std::ostringstream out;
   out << "Usage: " << command_ << " [options]\n" << summary_ << "\n\nOptions:\n";

@@ -10,6 +10,10 @@
 
 namespace mensura::cli {
 
+// The most worker threads a --threads option accepts: beyond the cores it only costs memory,
+// and far beyond it the OS refuses to start them.
+inline constexpr int maxThreads = 256;
+
 // Bad usage: unknown option, missing value, wrong number. Exit code 2.
 class UsageError : public std::runtime_error {
 public:
@@ -37,6 +41,8 @@ public:
   std::string required(const std::string& name) const; // same, with a "--x is required" message
   double number(const std::string& name) const;
   int integer(const std::string& name) const;
+  // The same, refused outside [min, max] with a message naming the range.
+  int integer(const std::string& name, int min, int max) const;
   std::string help() const;
 
 private:

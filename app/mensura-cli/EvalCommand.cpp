@@ -96,7 +96,7 @@ int runEval(int argc, char** argv) {
   options.samples = cl.integer("samples");
   if (options.samples < 1) throw UsageError("--samples must be at least 1");
   options.seed = parseSeed(cl);
-  options.threads = nonNegative(cl, "threads");
+  options.threads = cl.integer("threads", 0, maxThreads);
   options.ansurFolder = cl.text("ansur");
   options.sgplvm.latentDimensions = cl.integer("latent");
   if (options.sgplvm.latentDimensions < 1) throw UsageError("--latent must be at least 1");

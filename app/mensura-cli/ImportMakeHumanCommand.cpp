@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 #include "Subcommands.h"
 
+#include "core/common/Limits.h"
 #include "core/io/AtomicFile.h"
 #include "core/io/Json.h"
 #include "core/io/TrainingSetFile.h"
@@ -63,7 +64,8 @@ int runImportMakeHuman(int argc, char** argv) {
   MakeHumanImportOptions options;
   options.dataDir = cl.required("data");
   const std::filesystem::path out = cl.required("out");
-  options.subjects = cl.integer("subjects");
+  // A set of more subjects could not be loaded again (Limits::maxSubjects).
+  options.subjects = cl.integer("subjects", 1, static_cast<int>(defaultLimits.maxSubjects));
   const double seed = cl.number("seed");
   if (seed < 0 || seed > 9.0e15 || seed != static_cast<double>(static_cast<long long>(seed)))
     throw UsageError("--seed must be a whole number from 0 to 9e15");
@@ -82,7 +84,7 @@ int runImportMakeHuman(int argc, char** argv) {
     writeOptions.subjectFormat = MeshFormat::Obj;
   else if (format != "ply")
     throw UsageError("--format must be ply or obj, not '" + format + "'");
-  if (options.subjects < 1) throw UsageError("--subjects must be at least 1");
+  checkTrainingSetTarget(out); // before the work: a folder it cannot write is found at once
 
   const auto start = std::chrono::steady_clock::now();
   MakeHumanImportReport report;

@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 #include "Subcommands.h"
 
+#include "core/common/Limits.h"
 #include "core/io/AtomicFile.h"
 #include "core/io/TrainingSetFile.h"
 #include "core/population/makehuman/AnsurComparison.h"
@@ -33,8 +34,8 @@ int runSynth(int argc, char** argv) {
 
   synth::SyntheticOptions options;
   const std::filesystem::path out = cl.required("out");
-  options.subjects = cl.integer("subjects");
-  if (options.subjects < 1) throw UsageError("--subjects must be at least 1");
+  // A set of more subjects could not be loaded again (Limits::maxSubjects).
+  options.subjects = cl.integer("subjects", 1, static_cast<int>(defaultLimits.maxSubjects));
   const double seed = cl.number("seed");
   if (seed < 0 || seed > 9.0e15 || seed != static_cast<double>(static_cast<long long>(seed)))
     throw UsageError("--seed must be a whole number from 0 to 9e15");
@@ -53,8 +54,8 @@ int runSynth(int argc, char** argv) {
     options.resolution = synth::Resolution::High;
   else if (resolution != "medium")
     throw UsageError("--resolution must be low, medium or high, not '" + resolution + "'");
-  options.threads = cl.integer("threads");
-  if (options.threads < 0) throw UsageError("--threads must be 0 or more");
+  options.threads = cl.integer("threads", 0, maxThreads);
+  checkTrainingSetTarget(out); // before the work: a folder it cannot write is found at once
 
   synth::SyntheticReport report;
   const TrainingSet set = synth::generateSyntheticPopulation(options, &report);

@@ -8,10 +8,32 @@
 #include "core/model/Training.h"
 
 #include <chrono>
+#include <filesystem>
+#include <string_view>
 #include <cstdio>
 #include <iostream>
 
 namespace mensura::cli {
+namespace {
+
+// The model must not replace a file of the set it is trained on (the manifest, the template,
+// the measurements or a subject), whatever path or link names it.
+void refuseOutputAmongInputs(const std::filesystem::path& out, const TrainingSetManifest& set) {
+  std::error_code error;
+  if (!std::filesystem::exists(out, error)) return;
+  const auto check = [&](const std::filesystem::path& input, const std::string& what) {
+    if (std::filesystem::equivalent(out, input, error))
+      throw UsageError("--out " + out.string() + " is " + what + " of the training set (" +
+                       input.string() + "); write the model to another file");
+  };
+  check(set.manifestFile, "the manifest");
+  check(set.templateFile, "the template");
+  check(set.measurementsFile, "the measurement definitions");
+  for (const TrainingSetManifest::Subject& subject : set.subjects)
+    check(subject.mesh, "the mesh of subject \"" + subject.id + "\"");
+}
+
+} // namespace
 
 int runTrain(int argc, char** argv) {
   CommandLine cl("mensura-cli train",
@@ -31,9 +53,11 @@ int runTrain(int argc, char** argv) {
   options.varianceShare = cl.number("variance");
   if (!(options.varianceShare > 0.0 && options.varianceShare <= 1.0))
     throw UsageError("--variance must be in (0, 1], not " + cl.text("variance"));
-  options.threads = cl.integer("threads");
-  if (options.threads < 0) throw UsageError("--threads must not be negative");
+  options.threads = cl.integer("threads", 0, maxThreads);
   const bool quiet = cl.given("quiet");
+  if (!std::string_view(out).ends_with(modelFileExtension))
+    throw UsageError("--out must end in " + std::string(modelFileExtension) + ", not '" + out + "'");
+  refuseOutputAmongInputs(out, readTrainingSetManifest(setDir));
 
   const auto start = std::chrono::steady_clock::now();
   TrainingSetLoadOptions load;

@@ -190,9 +190,9 @@ private slots:
     options.resolution = Resolution::Low;
     const TrainingSet direct = generateSyntheticPopulation(options);
     QVERIFY((direct.subjects[5].vertices - loaded.subjects[5].vertices).cwiseAbs().maxCoeff() < 1e-9);
-    std::tie(ok, output) = run({"train", "--set", set, "--out", dir.filePath("m.model")});
+    std::tie(ok, output) = run({"train", "--set", set, "--out", dir.filePath("m.mensura-model")});
     QVERIFY2(ok, qPrintable(output));
-    QVERIFY(QFileInfo::exists(dir.filePath("m.model")));
+    QVERIFY(QFileInfo::exists(dir.filePath("m.mensura-model")));
     std::tie(ok, output) = run({"measure", "--set", set, "--mesh", set + "/subjects/synth-00002.ply"});
     QVERIFY2(ok, qPrintable(output));
     QVERIFY2(output.contains("biacromial_breadth"), qPrintable(output));
