@@ -4,6 +4,7 @@
 // (a value that is not finite, e.g. of a degenerate mesh, is written as null and reported on
 // stderr).
 #include "CommandLine.h"
+#include "MeshInput.h"
 #include "Subcommands.h"
 
 #include "core/common/InputError.h"
@@ -56,8 +57,10 @@ std::vector<Row> measureWithSet(const std::string& setDir, const std::string& me
   TrainingSetLoadOptions options;
   options.loadSubjects = false;
   const TrainingSet set = loadTrainingSet(setDir, options);
-  const TriangleMesh mesh = readMesh(meshFile);
+  MeshReadReport report;
+  const TriangleMesh mesh = readMesh(meshFile, {}, &report);
   requireTemplateTopology(meshFile, mesh, set.templateMesh, "the template of " + setDir);
+  printMeshWarnings("measure", meshFile, report);
   const Measurer measurer(set.templateMesh.faces, set.measurementSet);
   const Eigen::VectorXd values = measurer.measureAll(mesh.vertices);
   std::vector<Row> rows;
@@ -70,9 +73,11 @@ std::vector<Row> measureWithSet(const std::string& setDir, const std::string& me
 
 std::vector<Row> measureAdHoc(const std::string& meshFile, const std::string& planeText) {
   const auto [point, normal] = parsePlane(planeText);
-  const TriangleMesh mesh = readMesh(meshFile);
+  MeshReadReport report;
+  const TriangleMesh mesh = readMesh(meshFile, {}, &report);
   try {
     const AdHocCircumference c = measureCircumference(mesh, point, normal);
+    printMeshWarnings("measure", meshFile, report);
     const std::string label = "hull of " + std::to_string(c.corners.size()) + " points, " +
                               (c.closedChain ? "closed" : "open") + " chain, " +
                               std::to_string(c.chainCount) + " in the slice";
