@@ -12,5 +12,8 @@ add_library(mensura_render STATIC
   Charts.cpp PictureStrip.cpp
 )
 target_include_directories(mensura_render PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(mensura_render PUBLIC mensura_core ${VTK_LIBRARIES} PRIVATE mensura_warnings)
+# X11: to find out whether there is a display before VTK aborts for want of one.
+find_package(X11 REQUIRED)
+target_link_libraries(mensura_render PUBLIC mensura_core ${VTK_LIBRARIES}
+  PRIVATE mensura_warnings X11::X11)
 vtk_module_autoinit(TARGETS mensura_render MODULES ${VTK_LIBRARIES})

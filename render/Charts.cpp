@@ -53,6 +53,7 @@ void style(vtkChartXY& chart, const Chart& c) {
 
 Image draw(vtkContextView& view, int width, int height) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("the chart size must be positive");
+  if (const auto problem = offscreenRenderingProblem()) throw std::runtime_error(*problem);
   vtkRenderWindow* window = view.GetRenderWindow();
   window->SetOffScreenRendering(1);
   window->SetSize(width, height);

@@ -24,6 +24,7 @@ Image renderPictureStrip(const std::vector<StripRow>& rows, const Faces& faces,
       for (Eigen::Index i = 0; i < v.rows(); ++i)
         frame.extend(v.row(i).transpose());
   }
+  OffscreenWindow window;
   std::vector<Image> tiles;
   for (const StripRow& row : rows)
     for (std::size_t c = 0; c < columns; ++c) {
@@ -40,7 +41,7 @@ Image renderPictureStrip(const std::vector<StripRow>& rows, const Faces& faces,
       text->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
       text->SetDisplayPosition(6, tileHeight - 40);
       scene.renderer()->AddActor2D(text);
-      tiles.push_back(renderImage(scene, tileWidth, tileHeight));
+      tiles.push_back(window.render(scene, tileWidth, tileHeight));
       scene.renderer()->RemoveActor2D(text);
     }
   return tileImages(tiles, int(columns));

@@ -10,8 +10,11 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+
+#include <X11/Xlib.h>
 
 namespace mensura::render {
 
@@ -37,18 +40,42 @@ Image grabImage(vtkRenderWindow& window) {
   return image;
 }
 
-Image renderImage(BodyScene& scene, int width, int height) {
-  if (width <= 0 || height <= 0) throw std::invalid_argument("the picture size must be positive");
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(width, height);
-  window->SetMultiSamples(8);
-  scene.attachTo(*window);
-  window->Render();
+std::optional<std::string> offscreenRenderingProblem() {
+  static const std::optional<std::string> problem = []() -> std::optional<std::string> {
+    const char* name = std::getenv("DISPLAY");
+    if (!name || !*name)
+      return std::string("no X display: DISPLAY is not set, and VTK needs one to render "
+                         "(run under xvfb-run -a, or set DISPLAY)");
+    Display* display = XOpenDisplay(nullptr);
+    if (!display)
+      return "cannot connect to the X display \"" + std::string(name) +
+             "\" (is its X server running? xvfb-run -a provides one)";
+    XCloseDisplay(display);
+    return std::nullopt;
+  }();
+  return problem;
+}
 
-  Image image = grabImage(*window);
-  scene.detachFrom(*window);
+OffscreenWindow::OffscreenWindow() {
+  if (const auto problem = offscreenRenderingProblem()) throw std::runtime_error(*problem);
+  window_ = vtkSmartPointer<vtkRenderWindow>::New();
+  window_->SetOffScreenRendering(1);
+  window_->SetMultiSamples(8);
+}
+
+Image OffscreenWindow::render(BodyScene& scene, int width, int height) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("the picture size must be positive");
+  window_->SetSize(width, height);
+  scene.attachTo(*window_);
+  window_->Render();
+  Image image = grabImage(*window_);
+  scene.detachFrom(*window_);
   return image;
+}
+
+Image renderImage(BodyScene& scene, int width, int height) {
+  OffscreenWindow window;
+  return window.render(scene, width, height);
 }
 
 Image tileImages(const std::vector<Image>& tiles, int columns, Rgb background) {

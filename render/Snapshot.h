@@ -6,11 +6,13 @@
 #include "render/BodyScene.h"
 #include "render/ColorMaps.h"
 
+#include <vtkRenderWindow.h>
+#include <vtkSmartPointer.h>
+
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
-
-class vtkRenderWindow;
 
 namespace mensura::render {
 
@@ -27,8 +29,28 @@ struct Image {
   }
 };
 
-// Renders `scene` as it is (camera included) into a width x height picture.
-// Throws std::runtime_error when no OpenGL context can be made (no X display).
+// Why no offscreen picture can be made in this process, or nullopt when one can: DISPLAY is
+// not set, or its X server cannot be reached. Asked once, then remembered. renderImage asks
+// first, since VTK aborts the whole process when it finds no display.
+std::optional<std::string> offscreenRenderingProblem();
+
+// One offscreen window (one X connection and OpenGL context) that renders any number of
+// pictures in turn: many tiles share it, since a window each would run the X server out of
+// connections (about 75 windows under Xvfb, then VTK aborts the process).
+class OffscreenWindow {
+public:
+  OffscreenWindow(); // throws std::runtime_error when offscreenRenderingProblem() says why
+  OffscreenWindow(const OffscreenWindow&) = delete;
+  OffscreenWindow& operator=(const OffscreenWindow&) = delete;
+
+  // Renders `scene` as it is (camera included) into a width x height picture.
+  Image render(BodyScene& scene, int width, int height);
+
+private:
+  vtkSmartPointer<vtkRenderWindow> window_;
+};
+
+// The same for one picture. Throws std::runtime_error when no OpenGL context can be made.
 Image renderImage(BodyScene& scene, int width, int height);
 // What `window` last rendered (its back buffer), as an Image. window: in, already rendered.
 Image grabImage(vtkRenderWindow& window);

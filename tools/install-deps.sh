@@ -5,7 +5,7 @@ set -euo pipefail
 
 build_packages=(cmake ninja-build g++ pkg-config
   qt6-base-dev libqt6opengl6-dev libvtk9-dev libeigen3-dev libopenmesh-dev liblbfgspp-dev zlib1g-dev
-  libgl1-mesa-dri xvfb xauth librsvg2-bin)
+  libx11-dev libgl1-mesa-dri xvfb xauth librsvg2-bin)
 # The test suite also fuzzes (clang + libFuzzer), builds the .deb and validates it.
 test_packages=(clang libclang-rt-14-dev dpkg-dev file lintian desktop-file-utils appstream)
 

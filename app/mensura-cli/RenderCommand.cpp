@@ -2,6 +2,7 @@
 // xvfb-run -a -s "-screen 0 1280x800x24"). Several meshes and views make a strip: one row per
 // mesh, one column per view, all drawn at the same scale so the bodies can be compared.
 #include "CommandLine.h"
+#include "MeshInput.h"
 #include "Subcommands.h"
 
 #include "core/common/InputError.h"
@@ -15,6 +16,7 @@
 
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace mensura::cli {
 
@@ -87,6 +89,21 @@ int runRender(int argc, char** argv) {
   }
   if (views.empty()) throw UsageError("--view needs at least one view");
   const auto [width, height] = parseSize(cl.text("size"));
+  // A strip is for looking at: past these it is unreadable, and its memory (3 bytes a pixel)
+  // and time grow without use.
+  constexpr std::size_t maxTiles = 64;
+  constexpr double maxPixels = 100e6;
+  const std::size_t tileCount = meshPaths.size() * views.size();
+  if (tileCount > maxTiles)
+    throw UsageError(std::to_string(tileCount) + " tiles (" + std::to_string(meshPaths.size()) +
+                     (meshPaths.size() == 1 ? " mesh x " : " meshes x ") +
+                     std::to_string(views.size()) + (views.size() == 1 ? " view" : " views") +
+                     "), more than the limit of " + std::to_string(maxTiles) +
+                     "; render them in several pictures");
+  if (double(tileCount) * width * height > maxPixels)
+    throw UsageError("the picture would have " + std::to_string(tileCount) + " tiles of " +
+                     std::to_string(width) + "x" + std::to_string(height) +
+                     " pixels, more than the limit of 100 million pixels; choose a smaller --size");
   std::optional<TrainingSet> set;
   if (cl.given("set")) {
     TrainingSetLoadOptions options;
@@ -118,14 +135,15 @@ int runRender(int argc, char** argv) {
   if (cl.given("range") && !(cl.number("range") > 0)) throw UsageError("--range must be positive");
 
   std::vector<TriangleMesh> meshes;
+  std::vector<MeshReadReport> reports(meshPaths.size() + 1);
   Eigen::AlignedBox3d frame;
   for (const std::string& path : meshPaths) {
-    meshes.push_back(readMesh(path));
+    meshes.push_back(readMesh(path, {}, &reports[meshes.size()]));
     for (Eigen::Index i = 0; i < meshes.back().vertices.rows(); ++i)
       frame.extend(meshes.back().vertices.row(i).transpose());
   }
   std::optional<TriangleMesh> reference;
-  if (colours == "reference") reference = readMesh(cl.text("reference"));
+  if (colours == "reference") reference = readMesh(cl.text("reference"), {}, &reports.back());
 
   // One colour range for every row, so that the same colour means the same distance.
   std::vector<Eigen::VectorXd> distances;
@@ -146,18 +164,25 @@ int runRender(int argc, char** argv) {
   }
 
   std::optional<Measurer> measurer;
-  if (cl.given("overlays")) measurer.emplace(set->templateMesh.faces, set->measurementSet);
+  if (cl.given("overlays")) {
+    for (std::size_t m = 0; m < meshes.size(); ++m) // the set's measurements need its topology
+      requireTemplateTopology(meshPaths[m], meshes[m], set->templateMesh,
+                              "the template of " + cl.text("set"));
+    measurer.emplace(set->templateMesh.faces, set->measurementSet);
+  }
 
+  // Every input is checked; now what was odd about them, and the display (OffscreenWindow says
+  // why there is none, where VTK would abort the process).
+  for (std::size_t m = 0; m < meshPaths.size(); ++m)
+    printMeshWarnings("render", meshPaths[m], reports[m]);
+  if (reference) printMeshWarnings("render", cl.text("reference"), reports.back());
+  render::OffscreenWindow window;
   render::BodyScene scene;
   scene.setAxes(up, front);
   std::vector<render::Image> tiles;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     scene.setMesh(meshes[m].vertices, meshes[m].faces);
     if (measurer) {
-      if (meshes[m].faces != measurer->faces())
-        throw InputError(meshPaths[m],
-                         "does not have the set's topology (its faces differ from the "
-                         "template's), so the set's measurements do not apply");
       std::vector<render::MeasurementOverlay> overlays;
       for (int k = 0; k < measurer->count(); ++k) {
         render::MeasurementOverlay o{k, measurer->linearise(k, meshes[m].vertices), std::nullopt};
@@ -175,7 +200,7 @@ int runRender(int argc, char** argv) {
     }
     for (const render::View view : views) {
       scene.setView(view, double(width) / height, frame);
-      tiles.push_back(render::renderImage(scene, width, height));
+      tiles.push_back(window.render(scene, width, height));
     }
   }
   const render::Image strip = render::tileImages(tiles, static_cast<int>(views.size()));
