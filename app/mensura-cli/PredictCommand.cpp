@@ -17,6 +17,7 @@
 #include "core/io/MeasurementTargetsFile.h"
 #include "core/io/MeshFile.h"
 #include "core/io/ModelFile.h"
+#include "core/io/UniqueFileNames.h"
 
 #include <algorithm>
 #include <atomic>
@@ -26,6 +27,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 namespace mensura::cli {
@@ -99,46 +101,66 @@ void printSummary(const Model& model, const PredictionResult& r) {
               r.stage2.milliseconds, r.stage2.iterations, r.mahalanobis);
 }
 
-// A file name from a CSV id cell: letters, digits, '-', '_' and '.', else '_'.
-std::string safeName(const std::string& id) {
-  std::string s;
-  for (const char c : id)
-    s += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
-  return s.empty() || s == "." || s == ".." ? "row" : s;
+// One file name per row, from its subjectid (else "row-N"): safe, and never two alike, so no
+// body replaces another. Rows whose name had to be suffixed are reported on stderr.
+std::vector<std::string> bodyFileNames(const CsvTable& table, const std::string& format) {
+  const auto idColumn = table.findColumn("subjectid");
+  UniqueFileNames names;
+  std::vector<std::string> files;
+  std::size_t suffixed = 0;
+  std::string first;
+  for (std::size_t row = 0; row < table.rowCount(); ++row) {
+    std::string id = idColumn ? table.cell(row, *idColumn) : std::string();
+    if (id.find_first_not_of(" \t.") == std::string::npos) id = "row-" + std::to_string(row + 1);
+    bool renamed = false;
+    files.push_back(names.add(id, &renamed) + "." + format);
+    if (!renamed) continue;
+    if (suffixed++ == 0)
+      first = "row " + std::to_string(row + 1) + " (line " + std::to_string(table.line(row)) +
+              ") is written as " + files.back();
+  }
+  if (suffixed > 0)
+    std::fprintf(stderr,
+                 "mensura-cli predict: warning: %s: %zu row(s) have a subject id that gives the "
+                 "file name of an earlier row (the same id, or the same once characters other "
+                 "than letters, digits, '-', '_' and '.' are replaced); they get a suffix, e.g. "
+                 "%s\n",
+                 table.source().c_str(), suffixed, first.c_str());
+  return files;
 }
 
 int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
                const PredictionParameters& p) {
-  const CsvTable table = CsvTable::read(cl.required("csv"));
-  const fs::path dir = cl.required("out-dir");
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) throw InputError(dir.string(), "cannot be created: " + error.message());
   const std::string format = cl.text("format");
   if (format != "ply" && format != "obj") throw UsageError("--format must be ply or obj");
-  const auto idColumn = table.findColumn("subjectid");
+  const int threadsAsked = cl.integer("threads", 0, maxThreads);
+  const CsvTable table = CsvTable::read(cl.required("csv"));
+  requireMeasurementColumns(table, model->measurementSet);
   const std::size_t rows = table.rowCount();
   // Read every row first, so a bad cell stops the run before any work.
   std::vector<Targets> targets;
   for (std::size_t row = 0; row < rows; ++row)
     targets.push_back(
         targetsFromCsvRow(table, row, model->measurementSet, &model->measurementStatistics));
+  const std::vector<std::string> files = bodyFileNames(table, format);
+  const fs::path dir = cl.required("out-dir");
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw InputError(dir.string(), "cannot be created: " + error.message());
 
   const Predictor predictor(model, false); // stage 2 factorises once, on first use
   std::vector<JsonValue> reports(rows);
   std::vector<std::exception_ptr> failures(rows);
-  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::size_t> next{0}, done{0}, written{0};
   std::mutex printing;
   const auto work = [&] {
     for (std::size_t row = next++; row < rows; row = next++) {
       try {
         const PredictionResult r = predictor.predict(targets[row], p);
-        const std::string name =
-            (idColumn ? safeName(table.cell(row, *idColumn)) : "row-" + std::to_string(row + 1)) +
-            "." + format;
-        writeMesh(dir / name, {r.vertices, model->faces});
+        writeMesh(dir / files[row], {r.vertices, model->faces});
+        ++written;
         reports[row] = reportOf(*model, p, r, table.source() + " row " + std::to_string(row + 1));
-        reports[row].set("mesh", (dir / name).string());
+        reports[row].set("mesh", (dir / files[row]).string());
       } catch (...) {
         failures[row] = std::current_exception();
       }
@@ -146,18 +168,31 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
       std::fprintf(stderr, "\r%zu / %zu", ++done, rows);
     }
   };
-  const int threads = cl.integer("threads") > 0 ? cl.integer("threads")
-                                                : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads =
+      threadsAsked > 0 ? threadsAsked : int(std::max(1u, std::thread::hardware_concurrency()));
   {
     std::vector<std::jthread> pool;
-    for (int t = 0; t < threads; ++t)
-      pool.emplace_back(work);
+    const std::size_t workers = std::min<std::size_t>(std::size_t(threads), std::max<std::size_t>(rows, 1));
+    for (std::size_t t = 0; t < workers; ++t) {
+      try {
+        pool.emplace_back(work);
+      } catch (const std::system_error& e) {
+        if (pool.empty()) throw InputError("predict", std::string("cannot start a thread: ") + e.what());
+        break; // the OS gives no more: go on with those that run
+      }
+    }
   }
   std::fprintf(stderr, "\n");
   for (const std::exception_ptr& f : failures)
-    if (f) std::rethrow_exception(f);
+    if (f) {
+      if (written > 0)
+        std::fprintf(stderr, "mensura-cli predict: %zu of %zu bodies were written to %s\n",
+                     written.load(), rows, dir.string().c_str());
+      std::rethrow_exception(f);
+    }
   if (cl.given("report")) writeJsonFile(cl.text("report"), JsonValue(JsonValue::Array(reports)));
-  if (!cl.given("quiet")) std::printf("wrote %zu bodies to %s\n", rows, dir.string().c_str());
+  if (!cl.given("quiet"))
+    std::printf("wrote %zu bodies to %s\n", written.load(), dir.string().c_str());
   return 0;
 }
 
@@ -203,6 +238,7 @@ int runPredict(int argc, char** argv) {
                                          &model->measurementStatistics);
   } else {
     const CsvTable table = CsvTable::read(cl.text("csv"));
+    requireMeasurementColumns(table, model->measurementSet);
     const int row = cl.integer("row");
     if (row < 1) throw UsageError("--row counts from 1 (the first row after the header)");
     targets = targetsFromCsvRow(table, std::size_t(row - 1), model->measurementSet,

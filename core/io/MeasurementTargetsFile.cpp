@@ -3,6 +3,8 @@
 #include "core/common/InputError.h"
 #include "core/population/BodyMeasurements.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -35,6 +37,24 @@ std::string implausibility(double mm, int i, const MeasurementStatistics* statis
              millimetres(statistics->min(i)) + " to " + millimetres(statistics->max(i)) + ")";
   }
   return "";
+}
+
+// A header cell for a message: control bytes escaped, at most 40 bytes.
+std::string printable(std::string_view text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < 40; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c != 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static constexpr char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  if (text.size() > 40) out += "...";
+  return out;
 }
 
 } // namespace
@@ -80,6 +100,46 @@ std::string ansurColumnOf(const MeasurementDefinition& measurement) {
   if (!measurement.ansurColumn.empty()) return measurement.ansurColumn;
   const BodyMeasurementInfo* info = findBodyMeasurement(measurement.name);
   return info ? info->ansurColumn : std::string();
+}
+
+void requireMeasurementColumns(const CsvTable& table, const MeasurementSet& set) {
+  std::string expected;
+  for (const MeasurementDefinition& m : set.measurements) {
+    const std::string column = ansurColumnOf(m);
+    if (column.empty()) continue;
+    if (table.findColumn(column)) return;
+    expected += (expected.empty() ? "" : ", ") + column;
+  }
+  std::string found;
+  for (const std::string& name : table.header()) {
+    if (found.size() > 120) {
+      found += ", ...";
+      break;
+    }
+    found += (found.empty() ? "\"" : ", \"") + printable(name) + "\"";
+  }
+  const auto isNumber = [](const std::string& cell) {
+    double value = 0.0;
+    const std::string_view t(cell);
+    const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
+    return !t.empty() && error == std::errc{} && end == t.data() + t.size();
+  };
+  std::string hint;
+  if (std::all_of(table.header().begin(), table.header().end(), isNumber))
+    hint = "; it looks like data: the first row must name the columns";
+  if (table.columnCount() == 1)
+    for (const char separator : {';', '\t', '|'})
+      if (table.header().front().find(separator) != std::string::npos) {
+        hint = std::string("; it is one column: are the cells separated by '") +
+               (separator == '\t' ? "\\t" : std::string(1, separator)) +
+               "' instead of commas?";
+        break;
+      }
+  throw InputError(table.source(),
+                   "no column holds a measurement of this model (the header has " + found +
+                       hint + "); expected one or more of the ANSUR II columns: " +
+                       (expected.empty() ? std::string("(the model has none)") : expected),
+                   1);
 }
 
 Targets targetsFromCsvRow(const CsvTable& table, std::size_t row, const MeasurementSet& set,

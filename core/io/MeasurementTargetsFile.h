@@ -40,6 +40,11 @@ JsonValue measurementTargetsToJson(const Targets& targets, const MeasurementSet&
 // The ANSUR II column a measurement reads in a CSV, or "" when it has none.
 std::string ansurColumnOf(const MeasurementDefinition& measurement);
 
+// Throws InputError naming the table unless at least one of its columns is the ANSUR column of
+// a measurement of `set` (a table without any would give every row the mean body). The message
+// lists the columns expected and, for a header read as one column, the separator it has.
+void requireMeasurementColumns(const CsvTable& table, const MeasurementSet& set);
+
 // row: in, 0-based data row of `table`. Throws InputError naming the file, line and column.
 // A measurement whose column the table lacks is left unset.
 Targets targetsFromCsvRow(const CsvTable& table, std::size_t row, const MeasurementSet& set,

@@ -6,3 +6,5 @@ mensura_add_test(DesignSessionTest SOURCES DesignSessionTest.cpp TestPopulation.
 mensura_add_test(MainWindowTest SOURCES MainWindowTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI TIMEOUT 300)
 mensura_add_test(RecoveryFileTest SOURCES RecoveryFileTest.cpp TestPopulation.h LIBRARIES mensura_ui GUI)
 mensura_add_test(ModelLoaderTest SOURCES ModelLoaderTest.cpp LIBRARIES mensura_ui)
+mensura_add_test(ParametersPanelTest SOURCES ParametersPanelTest.cpp TestPopulation.h LIBRARIES mensura_ui)
+add_dependencies(ParametersPanelTest mensura-cli)
