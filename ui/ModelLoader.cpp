@@ -1,6 +1,7 @@
 #include "ui/ModelLoader.h"
 
 #include "core/common/InputError.h"
+#include "core/io/FileBytes.h"
 #include "core/io/ModelFile.h"
 #include "core/io/TrainingSetFile.h"
 #include "core/model/Training.h"
@@ -8,9 +9,13 @@
 
 #include <QCryptographicHash>
 #include <QDir>
-#include <QDirIterator>
 #include <QFile>
 #include <QFileInfo>
+
+#include <cerrno>
+#include <cstring>
+
+#include <unistd.h>
 
 namespace mensura::ui {
 
@@ -47,30 +52,42 @@ void ModelLoader::removeStaleBuiltInCaches(const QString& kept) {
     if (f.fileName() != keep.fileName()) QFile::remove(f.absoluteFilePath());
 }
 
-QString ModelLoader::cacheFile(const ModelSource& source) const {
-  if (cacheDir_.isEmpty() || source.kind == ModelSource::Kind::ModelFile) return {};
+namespace {
+
+// Adds the bytes of `file` to `hash`, a block at a time.
+void addFile(QCryptographicHash& hash, const std::filesystem::path& file) {
+  const ReadableFile opened(file); // refuses a FIFO or a folder instead of blocking on it
+  QByteArray block(1 << 20, Qt::Uninitialized);
+  for (;;) {
+    const ssize_t n = ::read(opened.descriptor(), block.data(), static_cast<std::size_t>(block.size()));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(file.string(), std::string("cannot read: ") + std::strerror(errno));
+    if (n == 0) break;
+    hash.addData(QByteArrayView(block.constData(), n));
+  }
+}
+
+} // namespace
+
+QString ModelLoader::cacheFileIn(const QString& cacheDir, const ModelSource& source) {
+  if (cacheDir.isEmpty() || source.kind == ModelSource::Kind::ModelFile) return {};
   QCryptographicHash hash(QCryptographicHash::Sha1);
   hash.addData(QByteArray(MENSURA_VERSION));
   if (source.kind == ModelSource::Kind::BuiltIn) {
     hash.addData(builtInPopulationKey().toUtf8());
   } else {
-    // The folder's identity and every file's size and time: any change retrains.
-    const QFileInfo dir(source.path);
-    hash.addData(dir.canonicalFilePath().toUtf8());
-    QDirIterator it(dir.canonicalFilePath(), QDir::Files, QDirIterator::Subdirectories);
-    QStringList entries;
-    while (it.hasNext()) {
-      const QFileInfo f(it.next());
-      entries << QString("%1|%2|%3")
-                     .arg(f.filePath())
-                     .arg(f.size())
-                     .arg(f.lastModified().toMSecsSinceEpoch());
-    }
-    entries.sort();
-    hash.addData(entries.join('\n').toUtf8());
+    // The set's content, byte for byte: the manifest and every file it names. Sizes and times
+    // would miss a subject changed in place with its time restored; reading the files costs
+    // little next to training on them.
+    const TrainingSetManifest manifest = readTrainingSetManifest(source.path.toStdString());
+    addFile(hash, manifest.manifestFile);
+    addFile(hash, manifest.templateFile);
+    addFile(hash, manifest.measurementsFile);
+    for (const TrainingSetManifest::Subject& subject : manifest.subjects)
+      addFile(hash, subject.mesh);
   }
   const QString prefix = source.kind == ModelSource::Kind::BuiltIn ? "builtin-" : "set-";
-  return QDir(cacheDir_).filePath(prefix + hash.result().toHex().left(16) + modelFileExtension);
+  return QDir(cacheDir).filePath(prefix + hash.result().toHex().left(16) + modelFileExtension);
 }
 
 void ModelLoader::load(const ModelSource& source) {
@@ -78,11 +95,14 @@ void ModelLoader::load(const ModelSource& source) {
   if (thread_.joinable()) thread_.join();
   cancel_.emplace();
   busy_ = true;
-  thread_ = std::thread(&ModelLoader::run, this, source, cacheFile(source), cancel_->token());
+  thread_ = std::thread(&ModelLoader::run, this, source, cacheDir_, cancel_->token());
 }
 
-void ModelLoader::run(ModelSource source, QString cache, CancellationToken cancel) {
+void ModelLoader::run(ModelSource source, QString cacheDir, CancellationToken cancel) {
   try {
+    if (source.kind == ModelSource::Kind::TrainingSet)
+      emit progress(tr("Checking the training set"), 0, 1);
+    const QString cache = cacheFileIn(cacheDir, source); // reads the set's files: off the GUI thread
     std::shared_ptr<const Model> model;
     bool fromCache = false;
     const std::string sourceText = source.describe().toStdString();

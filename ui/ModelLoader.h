@@ -2,8 +2,8 @@
 // Loads a model off the GUI thread, with progress: the built-in population (generated, then
 // trained), a training-set folder (loaded, then trained) or a model file. Trained models are
 // cached (core/io/ModelFile) under the cache folder, keyed by the source, so a second start is
-// instant. A newer load cancels the running one. Errors come back as one line naming the file
-// and the reason.
+// instant; a training set's key is a hash of its files' content. A newer load cancels the
+// running one. Errors come back as one line naming the file and the reason.
 
 #include "ui/DesignSession.h"
 
@@ -37,8 +37,10 @@ public:
   void cancel();
   bool busy() const { return busy_; }
 
-  // The cache file a source would use (empty when there is no cache or no stable key).
-  QString cacheFile(const ModelSource& source) const;
+  // The cache file a source would use (empty when there is no cache or no stable key). For a
+  // training set it reads the manifest and every file it names (their content is the key), so
+  // it throws InputError as readTrainingSetManifest and the file reads do.
+  QString cacheFile(const ModelSource& source) const { return cacheFileIn(cacheDir_, source); }
 
   // Removes the built-in population's other cached models beside `kept` (each version of the
   // generator or of Mensura has its own key, and each file is ~70 MB). Training-set caches
@@ -51,7 +53,8 @@ signals:
   void failed(QString message);
 
 private:
-  void run(ModelSource source, QString cacheFile, CancellationToken cancel);
+  static QString cacheFileIn(const QString& cacheDir, const ModelSource& source);
+  void run(ModelSource source, QString cacheDir, CancellationToken cancel);
 
   QString cacheDir_;
   std::thread thread_;

@@ -1,7 +1,9 @@
-// The model cache's housekeeping (ui/ModelLoader): writing a new built-in model removes the
-// built-in models of other versions beside it, and nothing else.
+// The model cache (ui/ModelLoader): a training set's cache key is its files' content, so a
+// subject changed in place with its size and time restored trains again; writing a new built-in
+// model removes the built-in models of other versions beside it, and nothing else.
 #include "ui/ModelLoader.h"
 
+#include "core/common/InputError.h"
 #include "core/io/ModelFile.h"
 
 #include <QDir>
@@ -9,12 +11,54 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <filesystem>
+#include <fstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+
 using namespace mensura;
 using namespace mensura::ui;
+namespace fs = std::filesystem;
 
 class ModelLoaderTest : public QObject {
   Q_OBJECT
 private slots:
+  void keysASetByItsContent() {
+    QTemporaryDir dir;
+    const fs::path set = fs::path(dir.path().toStdString()) / "set";
+    fs::copy(fs::path(MENSURA_TEST_DATA_DIR) / "sets" / "cylinders", set,
+             fs::copy_options::recursive);
+    ModelLoader loader;
+    loader.setCacheDirectory(dir.filePath("cache"));
+    const ModelSource source{ModelSource::Kind::TrainingSet, QString::fromStdString(set.string())};
+    const QString before = loader.cacheFile(source);
+    QVERIFY(before.startsWith(dir.filePath("cache/set-")));
+    QCOMPARE(loader.cacheFile(source), before);
+
+    // One digit of one subject changed in place, its size and modification time kept.
+    const fs::path subject = set / "subjects" / "c1.ply";
+    struct stat info {};
+    QCOMPARE(::stat(subject.c_str(), &info), 0);
+    std::string text;
+    {
+      std::ifstream in(subject, std::ios::binary);
+      text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::size_t digit = text.find_last_of("123456789");
+    text[digit] = text[digit] == '9' ? '8' : char(text[digit] + 1);
+    std::ofstream(subject, std::ios::binary | std::ios::trunc) << text;
+    const timespec times[2] = {info.st_atim, info.st_mtim};
+    QCOMPARE(::utimensat(AT_FDCWD, subject.c_str(), times, 0), 0);
+    QCOMPARE(fs::file_size(subject), std::uintmax_t(info.st_size));
+    QVERIFY(loader.cacheFile(source) != before);
+
+    // A FIFO among the files is refused, not waited on.
+    fs::remove(subject);
+    QCOMPARE(::mkfifo(subject.c_str(), 0600), 0);
+    QVERIFY_THROWS_EXCEPTION(InputError, loader.cacheFile(source));
+  }
+
   void removesOnlyTheOtherBuiltInModels() {
     QTemporaryDir dir;
     const QString ext = modelFileExtension;
