@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
     return 2;
   };
 
+  if (parser.isSet(set) && parser.isSet(model))
+    return fail("give either --set DIR or --model FILE, not both (each chooses the population)");
+
   ui::StartupOptions options;
   options.set = parser.value(set);
   options.model = parser.value(model);
