@@ -204,6 +204,14 @@ private slots:
     QVERIFY(v.closed());
     QVERIFY(v.consistentlyOriented());
   }
+
+  // Classic Mac OS line endings would read as one line; the reason is said instead.
+  void refusesLinesEndedByACarriageReturnAlone() {
+    expectInputError([] { readObjFile("../hostile/mesh/obj-cr-only.obj"); }, "obj-cr-only.obj",
+                     "ends its lines with a carriage return alone (classic Mac OS)", -1);
+    QCOMPARE(readObj("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n", "crlf.obj").mesh.faceCount(),
+             1);
+  }
 };
 
 QTEST_APPLESS_MAIN(ObjFileTest)

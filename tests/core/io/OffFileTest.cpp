@@ -81,6 +81,18 @@ private slots:
     expectInputError([] { readOff("4OFF\n1 0 0\n0 0 0 0\n", "4d.off"); }, "4d.off", "only 3D OFF",
                      1);
   }
+
+  // Geomview's OFF makes the keyword optional; a count past 64 bits is too large, not a typo.
+  void readsAFileWithoutKeywordAndRefusesHugeCounts() {
+    const MeshContents c = readOffFile("../hostile/mesh/off-no-keyword.off");
+    QCOMPARE(c.mesh.vertexCount(), 8);
+    QCOMPARE(c.mesh.faceCount(), 12);
+    expectInputError([] { readOffFile("../hostile/mesh/off-huge-count.off"); },
+                     "off-huge-count.off",
+                     "too large: 99999999999999999999999 faces, limit 10000000", 2);
+    expectInputError([] { readOff("8 x 0\n", "bad.off"); }, "bad.off",
+                     "expected the face count, found 'x'", 1);
+  }
 };
 
 QTEST_APPLESS_MAIN(OffFileTest)

@@ -224,6 +224,52 @@ private slots:
       QVERIFY2(refused, qPrintable(QString("accepted the first %1 bytes").arg(size)));
     }
   }
+
+  // Headers that do not fit their data, named by their cause (tests/data/hostile).
+  void namesTheCauseWhenTheHeaderDoesNotFitTheData_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("reason");
+    QTest::addColumn<int>("line");
+    QTest::newRow("version 2.0") << "ply-version-2.ply"
+                                 << "PLY version '2.0' is not supported; Mensura reads version 1.0"
+                                 << 2;
+    QTest::newRow("property twice") << "ply-duplicate-property.ply"
+                                    << "property 'x' is declared twice in element 'vertex'" << 7;
+    QTest::newRow("vertex count low, ascii")
+        << "ply-vertex-count-low-ascii.ply"
+        << "the header announces 4 vertices (line 3), but 8 lines of vertex data follow it" << 3;
+    QTest::newRow("vertex count low, binary")
+        << "ply-vertex-count-low-binary.ply"
+        << "the header announces 4 vertices (line 3), but the data's 252 bytes hold 8 vertices "
+           "and 12 triangles"
+        << -1;
+    QTest::newRow("byte order") << "ply-wrong-byte-order.ply"
+                                << "the data is in the other byte order than the header's "
+                                   "'format binary_little_endian' says"
+                                << -1;
+  }
+  void namesTheCauseWhenTheHeaderDoesNotFitTheData() {
+    QFETCH(QString, file);
+    QFETCH(QString, reason);
+    QFETCH(int, line);
+    expectInputError([&] { readPlyFile("../hostile/mesh/" + file); }, file, reason, line);
+  }
+
+  // Data past the last element: a face count lower than the data would drop faces.
+  void refusesMoreDataThanTheHeaderAnnounces() {
+    const std::string ascii = readFileBytes(meshData("cube-ascii.ply"), 1 << 20) + "1 2\n";
+    expectInputError([&] { readPly(ascii, "more.ply"); }, "more.ply",
+                     "more data follows the last element: the header's counts (8 vertices, 6 "
+                     "faces) are lower than the data's",
+                     37);
+    TriangleMesh cube = test::unitCube();
+    std::string binary = encode(cube, {});
+    binary += std::string("\x03\0\0\0\0\x01\0\0\0\x02\0\0\0", 13); // one face more
+    expectInputError([&] { readPly(binary, "more.ply"); }, "more.ply",
+                     "13 bytes follow the last element", -1);
+    QCOMPARE(readPly(encode(cube, {}) + "\n", "newline.ply").report.warnings.size(),
+             std::size_t{1}); // less than a record: a warning only
+  }
 };
 
 QTEST_APPLESS_MAIN(PlyFileTest)

@@ -120,6 +120,31 @@ private slots:
     expectInputError([&] { readStl(bytes, "huge.stl"); }, "huge.stl",
                      "too large: 4000000000 faces, limit", -1);
   }
+
+  // A count lower than the data, and text STL does not define (tests/data/hostile).
+  void refusesWhatTheFileDoesNotSay() {
+    expectInputError([] { readStlFile("../hostile/mesh/stl-binary-count-low.stl"); },
+                     "stl-binary-count-low.stl",
+                     "the header announces 11 triangles (634 bytes), but the file has 684 bytes, "
+                     "room for 12 triangles",
+                     -1);
+    expectInputError([] { readStlFile("../hostile/mesh/stl-ascii-garbage-keywords.stl"); },
+                     "stl-ascii-garbage-keywords.stl",
+                     "expected 'outer loop', found 'outer banana'", 3);
+    const std::string facet = "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                              "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n";
+    QCOMPARE(readStl(facet, "ok.stl").mesh.faceCount(), 1);
+    const auto refused = [&](const std::string& from, const std::string& to, const QString& why,
+                             long line) {
+      std::string text = facet;
+      text.replace(text.find(from), from.size(), to);
+      expectInputError([&] { readStl(text, "bad.stl"); }, "bad.stl", why, line);
+    };
+    refused("vertex 1 0 0", "vertex 1 0 0 7", "unexpected '7' after 'vertex'", 5);
+    refused("endfacet", "endfacet now", "unexpected 'now' after 'endfacet'", 8);
+    refused("facet normal 0 0 1", "facet normal 0 0", "expected 'facet normal NX NY NZ'", 2);
+    refused("facet normal 0 0 1", "facet nomral 0 0 1", "expected 'facet normal NX NY NZ'", 2);
+  }
 };
 
 QTEST_APPLESS_MAIN(StlFileTest)
