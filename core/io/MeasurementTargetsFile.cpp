@@ -1,6 +1,7 @@
 #include "core/io/MeasurementTargetsFile.h"
 
 #include "core/common/InputError.h"
+#include "core/io/TextScanner.h"
 #include "core/population/BodyMeasurements.h"
 
 #include <algorithm>
@@ -37,24 +38,6 @@ std::string implausibility(double mm, int i, const MeasurementStatistics* statis
              millimetres(statistics->min(i)) + " to " + millimetres(statistics->max(i)) + ")";
   }
   return "";
-}
-
-// A header cell for a message: control bytes escaped, at most 40 bytes.
-std::string printable(std::string_view text) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size() && i < 40; ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x20 && c != 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      static constexpr char hex[] = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  if (text.size() > 40) out += "...";
-  return out;
 }
 
 } // namespace
@@ -116,7 +99,7 @@ void requireMeasurementColumns(const CsvTable& table, const MeasurementSet& set)
       found += ", ...";
       break;
     }
-    found += (found.empty() ? "\"" : ", \"") + printable(name) + "\"";
+    found += (found.empty() ? "" : ", ") + text::quoted(name);
   }
   const auto isNumber = [](const std::string& cell) {
     double value = 0.0;

@@ -102,14 +102,14 @@ mensura_cli_test(stale-temporary-removed
 set(columns "no column holds a measurement of this model")
 mensura_cli_test(csv-semicolons WILL_FAIL
   ARGS predict --model ${model} --csv ${H}/csv/semicolons.csv --row 1 --out ${W}/b.ply
-  REGEXP "${columns} \\(the header has \"subjectid.stature\". it is one column: are the cells separated by '.' instead of commas\\?\\). expected one or more of the ANSUR II columns: stature")
+  REGEXP "${columns} \\(the header has 'subjectid.stature'. it is one column: are the cells separated by '.' instead of commas\\?\\). expected one or more of the ANSUR II columns: stature")
 mensura_cli_test(csv-no-header WILL_FAIL
   ARGS predict --model ${model} --csv ${H}/csv/no-header.csv --all --out-dir ${W}/no-header
   REGEXP "no-header.csv:1: ${columns} .*looks like data")
 mensura_cli_test(csv-other-population WILL_FAIL
   ARGS predict --model ${model} --csv ${H}/csv/other-population.csv --all
        --out-dir ${W}/other-population
-  REGEXP "${columns} \\(the header has \"id\", \"height_cm\", \"weight_kg\"\\). expected one or more of the ANSUR II columns: stature")
+  REGEXP "${columns} \\(the header has 'id', 'height_cm', 'weight_kg'\\). expected one or more of the ANSUR II columns: stature")
 mensura_cli_test(obj-non-manifold-warning
   ARGS measure --mesh ${MENSURA_TEST_DATA_DIR}/mesh/non-manifold.obj
        --circumference 0.2,0.2,0.2,0,0,1

@@ -46,7 +46,7 @@ private slots:
     QCOMPARE(columnsError("subjectid,WaistCircumference\n1,800\n"), QString());
     QCOMPARE(columnsError("id,height_cm\n1,175\n"),
              QString("t.csv:1: no column holds a measurement of this model (the header has "
-                     "\"id\", \"height_cm\"); expected one or more of the ANSUR II columns: "
+                     "'id', 'height_cm'); expected one or more of the ANSUR II columns: "
                      "stature, waistcircumference"));
     QVERIFY(columnsError("subjectid;stature\n1;1755\n")
                 .contains("it is one column: are the cells separated by ';' instead of commas?"));
