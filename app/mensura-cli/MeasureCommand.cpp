@@ -4,6 +4,7 @@
 // (a value that is not finite, e.g. of a degenerate mesh, is written as null and reported on
 // stderr).
 #include "CommandLine.h"
+#include "MeshInput.h"
 #include "Subcommands.h"
 
 #include "core/common/InputError.h"
@@ -59,8 +60,10 @@ std::vector<Row> measureWithSet(const std::string& setDir, const std::string& me
   const TrainingSet set = loadTrainingSet(setDir, options);
   requirePlausibleBodySize(setDir, "the template", set.templateMesh.vertices,
                            set.measurementSet.up);
-  const TriangleMesh mesh = readMesh(meshFile);
+  MeshReadReport report;
+  const TriangleMesh mesh = readMesh(meshFile, {}, &report);
   requireTemplateTopology(meshFile, mesh, set.templateMesh, "the template of " + setDir);
+  printMeshWarnings("measure", meshFile, report);
   requirePlausibleBodySize(meshFile, "the mesh", mesh.vertices, set.measurementSet.up);
   const Measurer measurer(set.templateMesh.faces, set.measurementSet);
   const Eigen::VectorXd values = measurer.measureAll(mesh.vertices);
@@ -74,9 +77,11 @@ std::vector<Row> measureWithSet(const std::string& setDir, const std::string& me
 
 std::vector<Row> measureAdHoc(const std::string& meshFile, const std::string& planeText) {
   const auto [point, normal] = parsePlane(planeText);
-  const TriangleMesh mesh = readMesh(meshFile);
+  MeshReadReport report;
+  const TriangleMesh mesh = readMesh(meshFile, {}, &report);
   try {
     const AdHocCircumference c = measureCircumference(mesh, point, normal);
+    printMeshWarnings("measure", meshFile, report);
     const std::string label = "hull of " + std::to_string(c.corners.size()) + " points, " +
                               (c.closedChain ? "closed" : "open") + " chain, " +
                               std::to_string(c.chainCount) + " in the slice";

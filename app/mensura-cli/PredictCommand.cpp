@@ -7,16 +7,19 @@
 // each stage and the Mahalanobis distance of the result's projection onto the PCA space.
 #include "CommandLine.h"
 #include "ExportFlags.h"
+#include "PredictionOptions.h"
 #include "ProgressLine.h"
 #include "Subcommands.h"
 
 #include "core/common/InputError.h"
+#include "core/fit/PredictionParameterTable.h"
 #include "core/fit/Predictor.h"
 #include "core/io/CsvTable.h"
 #include "core/io/Json.h"
 #include "core/io/MeasurementTargetsFile.h"
 #include "core/io/MeshExport.h"
 #include "core/io/ModelFile.h"
+#include "core/io/UniqueFileNames.h"
 
 #include <algorithm>
 #include <atomic>
@@ -25,6 +28,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <system_error>
 #include <thread>
 
 namespace mensura::cli {
@@ -32,59 +36,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string shortNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
-const char* methodName(Method m) {
-  return m == Method::FeatureAnalysis ? "fa" : m == Method::Pca ? "pca" : "full";
-}
-
-PredictionParameters parameters(const CommandLine& cl) {
-  PredictionParameters p;
-  const std::string method = cl.text("method");
-  if (method == "fa") p.method = Method::FeatureAnalysis;
-  else if (method == "pca") p.method = Method::Pca;
-  else if (method == "full") p.method = Method::Full;
-  else throw UsageError("--method must be fa, pca or full, not '" + method + "'");
-  const std::string solver = cl.text("solver");
-  if (solver == "gn" || solver == "gauss-newton") p.stage2Solver = Stage2Solver::GaussNewton;
-  else if (solver == "lbfgs") p.stage2Solver = Stage2Solver::Lbfgs;
-  else throw UsageError("--solver must be gn or lbfgs, not '" + solver + "'");
-  p.l = cl.number("l");
-  if (!(p.l > 0.0)) throw UsageError("--l must be positive");
-  p.lambda = cl.number("lambda");
-  if (!(p.lambda >= 0.0 && p.lambda < 1.0)) throw UsageError("--lambda must be in [0, 1)");
-  p.s = cl.integer("s");
-  if (p.s < 1) throw UsageError("--s must be at least 1");
-  p.maxIterations = cl.integer("iterations");
-  if (p.maxIterations < 0) throw UsageError("--iterations must not be negative");
-  // Only when given, so that the defaults stay PredictionParameters' own (1e8 eps exactly).
-  const auto tolerance = [&](const char* name, double& out) {
-    if (!cl.given(name)) return;
-    out = cl.number(name);
-    if (!(out >= 0.0)) throw UsageError(std::string("--") + name + " must not be negative");
-  };
-  tolerance("gradient-tolerance", p.gradientTolerance);
-  tolerance("energy-tolerance", p.relativeEnergyTolerance);
-  tolerance("length-tolerance", p.lengthTolerance);
-  tolerance("misfit-share", p.misfitShare);
-  if (cl.given("paper-stop")) {
-    if (cl.given("length-tolerance") || cl.given("misfit-share"))
-      throw UsageError("--paper-stop turns the length test off; give it or the tolerances");
-    p.lengthTolerance = p.misfitShare = 0.0;
-  }
-  return p;
-}
-
 JsonValue reportOf(const Model& model, const PredictionParameters& p, const PredictionResult& r,
                    const std::string& source) {
   JsonValue doc = JsonValue::object();
   doc.set("model", model.name);
   doc.set("input", source);
-  doc.set("method", methodName(r.method));
+  doc.set("method", toString(r.method));
   JsonValue& par = doc.set("parameters", JsonValue::object());
   par.set("l", p.l);
   par.set("lambda", p.lambda);
@@ -94,7 +51,7 @@ JsonValue reportOf(const Model& model, const PredictionParameters& p, const Pred
   par.set("relativeEnergyTolerance", p.relativeEnergyTolerance);
   par.set("lengthTolerance", p.lengthTolerance);
   par.set("misfitShare", p.misfitShare);
-  par.set("stage2Solver", p.stage2Solver == Stage2Solver::GaussNewton ? "gauss-newton" : "lbfgs");
+  par.set("stage2Solver", toString(p.stage2Solver));
   doc.set("units", "mm");
   JsonValue& list = doc.set("measurements", JsonValue::array());
   for (std::size_t i = 0; i < r.measurements.size(); ++i) {
@@ -150,74 +107,106 @@ BodyAxes axesOf(const Model& model) {
   return {model.measurementSet.up, model.measurementSet.front};
 }
 
-// A file name from a CSV id cell: letters, digits, '-', '_' and '.', else '_'.
-std::string safeName(const std::string& id) {
-  std::string s;
-  for (const char c : id)
-    s += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
-  return s.empty() || s == "." || s == ".." ? "row" : s;
+// One file name per row, from its subjectid (else "row-N"): safe, and never two alike, so no
+// body replaces another. Rows whose name had to be suffixed are reported on stderr.
+std::vector<std::string> bodyFileNames(const CsvTable& table, const std::string& format) {
+  const auto idColumn = table.findColumn("subjectid");
+  UniqueFileNames names;
+  std::vector<std::string> files;
+  std::size_t suffixed = 0;
+  std::string first;
+  for (std::size_t row = 0; row < table.rowCount(); ++row) {
+    std::string id = idColumn ? table.cell(row, *idColumn) : std::string();
+    if (id.find_first_not_of(" \t.") == std::string::npos) id = "row-" + std::to_string(row + 1);
+    bool renamed = false;
+    files.push_back(names.add(id, &renamed) + "." + format);
+    if (!renamed) continue;
+    if (suffixed++ == 0)
+      first = "row " + std::to_string(row + 1) + " (line " + std::to_string(table.line(row)) +
+              ") is written as " + files.back();
+  }
+  if (suffixed > 0)
+    std::fprintf(stderr,
+                 "mensura-cli predict: warning: %s: %zu row(s) have a subject id that gives the "
+                 "file name of an earlier row (the same id, or the same once characters other "
+                 "than letters, digits, '-', '_' and '.' are replaced); they get a suffix, e.g. "
+                 "%s\n",
+                 table.source().c_str(), suffixed, first.c_str());
+  return files;
 }
 
 int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
                const PredictionParameters& p) {
-  const CsvTable table = CsvTable::read(cl.required("csv"));
-  const fs::path dir = cl.required("out-dir");
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) throw InputError(dir.string(), "cannot be created: " + error.message());
   const std::string format = cl.text("format");
   if (format == "off" || !isWritableMesh("body." + format))
     throw UsageError("--format must be ply, obj, stl or glb, not '" + format + "'");
   const ExportOptions exporting = exportOptions(cl);
-  resolveExportSpace(dir, *meshFormatOf("body." + format), exporting); // glTF: metres, +Y
-  const auto idColumn = table.findColumn("subjectid");
+  const int threadsAsked = cl.integer("threads", 0, maxThreads);
+  const CsvTable table = CsvTable::read(cl.required("csv"));
+  requireMeasurementColumns(table, model->measurementSet);
   const std::size_t rows = table.rowCount();
   // Read every row first, so a bad cell stops the run before any work.
   std::vector<Targets> targets;
   for (std::size_t row = 0; row < rows; ++row)
     targets.push_back(
         targetsFromCsvRow(table, row, model->measurementSet, &model->measurementStatistics));
+  const std::vector<std::string> files = bodyFileNames(table, format);
+  const fs::path dir = cl.required("out-dir");
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw InputError(dir.string(), "cannot be created: " + error.message());
+  resolveExportSpace(dir, *meshFormatOf("body." + format), exporting); // glTF: metres, +Y
 
   const Predictor predictor(model, false); // stage 2 factorises once, on first use
   std::vector<JsonValue> reports(rows);
   std::vector<std::exception_ptr> failures(rows);
-  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::size_t> next{0}, done{0}, written{0};
   ProgressLine progress(cl.given("quiet"));
   const auto work = [&] {
     for (std::size_t row = next++; row < rows; row = next++) {
       try {
         const PredictionResult r = predictor.predict(targets[row], p);
-        const std::string name =
-            (idColumn ? safeName(table.cell(row, *idColumn)) : "row-" + std::to_string(row + 1)) +
-            "." + format;
-        exportMesh(dir / name, {r.vertices, model->faces}, axesOf(*model), exporting);
+        exportMesh(dir / files[row], {r.vertices, model->faces}, axesOf(*model), exporting);
+        ++written;
         reports[row] = reportOf(*model, p, r, table.source() + " row " + std::to_string(row + 1));
-        reports[row].set("mesh", (dir / name).string());
+        reports[row].set("mesh", (dir / files[row]).string());
       } catch (...) {
         failures[row] = std::current_exception();
       }
       progress.update("bodies", long(++done), long(rows));
     }
   };
-  const int threads = cl.integer("threads") > 0 ? cl.integer("threads")
-                                                : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads =
+      threadsAsked > 0 ? threadsAsked : int(std::max(1u, std::thread::hardware_concurrency()));
   {
     std::vector<std::jthread> pool;
-    for (int t = 0; t < threads; ++t)
-      pool.emplace_back(work);
+    const std::size_t workers = std::min<std::size_t>(std::size_t(threads), std::max<std::size_t>(rows, 1));
+    for (std::size_t t = 0; t < workers; ++t) {
+      try {
+        pool.emplace_back(work);
+      } catch (const std::system_error& e) {
+        if (pool.empty()) throw InputError("predict", std::string("cannot start a thread: ") + e.what());
+        break; // the OS gives no more: go on with those that run
+      }
+    }
   }
   progress.clear();
   for (const std::exception_ptr& f : failures)
-    if (f) std::rethrow_exception(f);
+    if (f) {
+      if (written > 0)
+        std::fprintf(stderr, "mensura-cli predict: %zu of %zu bodies were written to %s\n",
+                     written.load(), rows, dir.string().c_str());
+      std::rethrow_exception(f);
+    }
   if (cl.given("report")) writeJsonFile(cl.text("report"), JsonValue(JsonValue::Array(reports)));
-  if (!cl.given("quiet")) std::printf("wrote %zu bodies to %s\n", rows, dir.string().c_str());
+  if (!cl.given("quiet"))
+    std::printf("wrote %zu bodies to %s\n", written.load(), dir.string().c_str());
   return 0;
 }
 
 } // namespace
 
 int runPredict(int argc, char** argv) {
-  const PredictionParameters defaults;
   CommandLine cl("mensura-cli predict",
                  "predict a body with the given measurements (feature analysis, then the two\n"
                  "refinement stages of Wuhrer & Shu); unset measurements are inferred");
@@ -228,33 +217,14 @@ int runPredict(int argc, char** argv) {
       .flag("all", "with --csv: predict every row (needs --out-dir)")
       .option("out", "BODY", "mesh to write: .obj, .ply, .stl (binary) or .glb (glTF 2.0)")
       .option("out-dir", "DIR", "with --all: folder for one mesh per row (named by subjectid)")
-      .option("format", "ply|obj|stl|glb", "with --all: mesh format", "ply");
-  addExportFlags(cl);
-  cl
-      .option("method", "fa|pca|full", "feature analysis only, + stage 1, or + stage 2", "full")
-      .option("l", "L", "clamp of the normalised PCA weights, in standard deviations", "3")
-      .option("lambda", "X", "weight of the smoothness energy in stage 2, in [0, 1)", "0.1")
-      .option("s", "S", "relinearisations (paths, hulls) per stage", "3")
-      .option("iterations", "N", "iteration limit per optimisation", "100")
-      .option("solver", "gn|lbfgs", "stage 2: Gauss-Newton or the paper's L-BFGS", "gn")
-      .option("gradient-tolerance", "G",
-              "stop an optimisation once |gradient| / E(start) < G (default " +
-                  shortNumber(defaults.gradientTolerance) + ", the paper's)")
-      .option("energy-tolerance", "R",
-              "stop once the energy's relative change < R (default 1e8 machine epsilon, " +
-                  shortNumber(defaults.relativeEnergyTolerance) + ", the paper's)")
-      .option("length-tolerance", "MM",
-              "also stop once an iteration moves no given length by more than MM + "
-              "misfit-share x the largest misfit; not in the paper (default " +
-                  shortNumber(defaults.lengthTolerance) + ")")
-      .option("misfit-share", "X",
-              "see --length-tolerance (default " + shortNumber(defaults.misfitShare) + ")")
-      .flag("paper-stop", "the paper's criteria (4.3) alone: --length-tolerance 0 --misfit-share 0")
+      .option("format", "ply|obj|stl|glb", "with --all: mesh format", "ply")
       .option("report", "R.json", "write the per-measurement and per-stage report")
       .option("threads", "N", "with --all: parallel predictions; 0 = one per core", "0")
       .flag("quiet", "print nothing but errors");
+  addPredictionOptions(cl);
+  addExportFlags(cl);
   if (!cl.parse(argc, argv)) return 0;
-  const PredictionParameters p = parameters(cl);
+  const PredictionParameters p = predictionParametersFrom(cl);
   const bool fromJson = cl.given("measurements"), fromCsv = cl.given("csv");
   if (fromJson == fromCsv) throw UsageError("give either --measurements or --csv");
   if (fromCsv && cl.given("row") == cl.given("all"))
@@ -282,6 +252,7 @@ int runPredict(int argc, char** argv) {
                                          &model->measurementStatistics);
   } else {
     const CsvTable table = CsvTable::read(cl.text("csv"));
+    requireMeasurementColumns(table, model->measurementSet);
     const int row = cl.integer("row");
     if (row < 1) throw UsageError("--row counts from 1 (the first row after the header)");
     targets = targetsFromCsvRow(table, std::size_t(row - 1), model->measurementSet,

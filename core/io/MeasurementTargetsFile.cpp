@@ -1,8 +1,11 @@
 #include "core/io/MeasurementTargetsFile.h"
 
 #include "core/common/InputError.h"
+#include "core/io/TextScanner.h"
 #include "core/population/BodyMeasurements.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -97,6 +100,46 @@ std::string ansurColumnOf(const MeasurementDefinition& measurement) {
   if (!measurement.ansurColumn.empty()) return measurement.ansurColumn;
   const BodyMeasurementInfo* info = findBodyMeasurement(measurement.name);
   return info ? info->ansurColumn : std::string();
+}
+
+void requireMeasurementColumns(const CsvTable& table, const MeasurementSet& set) {
+  std::string expected;
+  for (const MeasurementDefinition& m : set.measurements) {
+    const std::string column = ansurColumnOf(m);
+    if (column.empty()) continue;
+    if (table.findColumn(column)) return;
+    expected += (expected.empty() ? "" : ", ") + column;
+  }
+  std::string found;
+  for (const std::string& name : table.header()) {
+    if (found.size() > 120) {
+      found += ", ...";
+      break;
+    }
+    found += (found.empty() ? "" : ", ") + text::quoted(name);
+  }
+  const auto isNumber = [](const std::string& cell) {
+    double value = 0.0;
+    const std::string_view t(cell);
+    const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
+    return !t.empty() && error == std::errc{} && end == t.data() + t.size();
+  };
+  std::string hint;
+  if (std::all_of(table.header().begin(), table.header().end(), isNumber))
+    hint = "; it looks like data: the first row must name the columns";
+  if (table.columnCount() == 1)
+    for (const char separator : {';', '\t', '|'})
+      if (table.header().front().find(separator) != std::string::npos) {
+        hint = std::string("; it is one column: are the cells separated by '") +
+               (separator == '\t' ? "\\t" : std::string(1, separator)) +
+               "' instead of commas?";
+        break;
+      }
+  throw InputError(table.source(),
+                   "no column holds a measurement of this model (the header has " + found +
+                       hint + "); expected one or more of the ANSUR II columns: " +
+                       (expected.empty() ? std::string("(the model has none)") : expected),
+                   1);
 }
 
 Targets targetsFromCsvRow(const CsvTable& table, std::size_t row, const MeasurementSet& set,

@@ -20,3 +20,5 @@ mensura_add_test(ExportDialogTest SOURCES ExportDialogTest.cpp TestPopulation.h 
 add_test(NAME MensuraFileArgumentTest COMMAND $<TARGET_FILE:mensura> /nowhere/notes.txt)
 set_tests_properties(MensuraFileArgumentTest PROPERTIES PASS_REGULAR_EXPRESSION
   "^mensura: /nowhere/notes.txt: not a design, a model, a training-set folder or a mesh\n$")
+mensura_add_test(ParametersPanelTest SOURCES ParametersPanelTest.cpp TestPopulation.h LIBRARIES mensura_ui)
+add_dependencies(ParametersPanelTest mensura-cli)

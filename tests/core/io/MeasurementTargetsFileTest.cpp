@@ -1,9 +1,13 @@
-// Targets files: measurement names, and the ISO 8559-1 / ISO 7250-1 names of the catalogue in
-// any case and spacing, converted to mm; a term for both sides sets both; the same measurement
-// given twice, under two names, is refused with the line.
+// Targets files (core/io/MeasurementTargetsFile): measurement names, and the ISO 8559-1 /
+// ISO 7250-1 names of the catalogue in any case and spacing, converted to mm; a term for both
+// sides sets both; the same measurement given twice, under two names, is refused with the line.
+// CSV rows: a table none of whose columns is a measurement of the model is refused, naming the
+// columns expected, before any row would give the mean body; blank cells stay unset.
 #include "core/io/MeasurementTargetsFile.h"
 
 #include "core/common/InputError.h"
+#include "core/io/CsvTable.h"
+#include "core/io/Json.h"
 
 #include <QtTest>
 
@@ -23,6 +27,32 @@ MeasurementSet namesOnly(std::initializer_list<const char*> names) {
 
 Targets parse(const std::string& text, const MeasurementSet& set) {
   return parseMeasurementTargets(parseJson(text, "t.json"), set);
+}
+
+MeasurementSet twoMeasurements() {
+  MeasurementSet set;
+  MeasurementDefinition stature;
+  stature.name = "stature";
+  stature.ansurColumn = "stature";
+  stature.shape = HeightDefinition{0, -1};
+  MeasurementDefinition waist;
+  waist.name = "waist";
+  waist.ansurColumn = "waistcircumference";
+  waist.shape = HeightDefinition{1, -1};
+  MeasurementDefinition unmapped;
+  unmapped.name = "private_length"; // no ANSUR column: never looked for in a table
+  unmapped.shape = HeightDefinition{2, -1};
+  set.measurements = {stature, waist, unmapped};
+  return set;
+}
+
+QString columnsError(const std::string& csv) {
+  try {
+    requireMeasurementColumns(CsvTable::parse(csv, "t.csv"), twoMeasurements());
+  } catch (const InputError& e) {
+    return QString::fromStdString(e.what());
+  }
+  return {};
 }
 
 } // namespace
@@ -85,6 +115,28 @@ private slots:
     // An ISO term of a measurement this model does not have is unknown here too.
     QVERIFY_THROWS_EXCEPTION(InputError,
                              parse(R"({"units": "mm", "values": {"neck girth": 380}})", set_));
+  }
+
+  void aTableNeedsOneMeasurementColumn() {
+    QCOMPARE(columnsError("subjectid,WaistCircumference\n1,800\n"), QString());
+    QCOMPARE(columnsError("id,height_cm\n1,175\n"),
+             QString("t.csv:1: no column holds a measurement of this model (the header has "
+                     "'id', 'height_cm'); expected one or more of the ANSUR II columns: "
+                     "stature, waistcircumference"));
+    QVERIFY(columnsError("subjectid;stature\n1;1755\n")
+                .contains("it is one column: are the cells separated by ';' instead of commas?"));
+    QVERIFY(columnsError("subjectid\tstature\n1\t1755\n").contains("separated by '\\t'"));
+    QVERIFY(columnsError("1,1755\n2,1650\n").contains("it looks like data: the first row must "
+                                                      "name the columns"));
+  }
+
+  void rowsGiveTheirMeasurements() {
+    const CsvTable table = CsvTable::parse("stature,waistcircumference\n1755, \n", "t.csv");
+    const Targets t = targetsFromCsvRow(table, 0, twoMeasurements());
+    QCOMPARE(t.size(), std::size_t{3});
+    QCOMPARE(t[0], std::optional<double>(1755.0));
+    QVERIFY(!t[1]); // blank: not measured, inferred
+    QVERIFY(!t[2]);
   }
 };
 
