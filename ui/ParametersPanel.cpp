@@ -22,6 +22,7 @@ template <class Box> void applyRange(Box* box, const char* name) {
   const ParameterRange& row = rowOf(name);
   using Value = decltype(box->minimum()); // int for QSpinBox, double for QDoubleSpinBox
   box->setRange(static_cast<Value>(row.min), static_cast<Value>(row.max));
+  box->setObjectName(name); // the parameter's name: tests and scripts find the box by it
   box->setToolTip(QString::fromUtf8(row.help) + " (" + QString::fromStdString(row.rangeText()) +
                   ")");
 }

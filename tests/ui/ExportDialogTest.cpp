@@ -7,6 +7,8 @@
 #include "TestPopulation.h"
 #include "TestWindow.h"
 #include "tests/app/AssimpInfo.h"
+#include "ui/BodyView.h"
+#include "ui/DesignFiles.h"
 #include "ui/MainWindow.h"
 #include "ui/SurfaceFormat.h"
 

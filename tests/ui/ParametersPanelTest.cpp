@@ -131,13 +131,18 @@ private slots:
       QCOMPARE(double(box->maximum()), row.max);
       QVERIFY(box->toolTip().contains(QString::fromStdString(row.rangeText())));
     };
-    expect(panel.lBox(), "l");
-    expect(panel.lambdaBox(), "lambda");
-    expect(panel.sBox(), "s");
-    expect(panel.iterationsBox(), "maxIterations");
+    const auto* l = panel.findChild<QDoubleSpinBox*>("l");
+    auto* lambda = panel.findChild<QDoubleSpinBox*>("lambda");
+    auto* s = panel.findChild<QSpinBox*>("s");
+    const auto* iterations = panel.findChild<QSpinBox*>("maxIterations");
+    QVERIFY(l && lambda && s && iterations);
+    expect(l, "l");
+    expect(lambda, "lambda");
+    expect(s, "s");
+    expect(iterations, "maxIterations");
     // What the panel can set, the predictor accepts: λ at the top of its box included.
-    panel.lambdaBox()->setValue(panel.lambdaBox()->maximum());
-    panel.sBox()->setValue(panel.sBox()->maximum());
+    lambda->setValue(lambda->maximum());
+    s->setValue(s->maximum());
     QCOMPARE(session.parameters().lambda, findParameterRange("lambda")->max);
     checkPredictionParameters(session.parameters());
   }
