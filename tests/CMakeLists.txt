@@ -39,6 +39,34 @@ function(mensura_xvfb_run out)
       ${MENSURA_GUI_TEST_PRELOAD} PARENT_SCOPE)
 endfunction()
 
+set(MENSURA_TEST_DEFINITIONS
+  MENSURA_TEST_DATA_DIR="${MENSURA_TEST_DATA_DIR}"
+  MENSURA_SHARED_DATA_DIR="${MENSURA_SHARED_DATA_DIR}"
+  MENSURA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MENSURA_CLI="$<TARGET_FILE:mensura-cli>")
+
+# mensura_test_headers(<out>): the target whose precompiled header the tests of this folder
+# reuse, made with the folder's first test: Qt Test, Eigen and the standard library, whose
+# parsing was about 10 s of each test's compile. One per folder, because Qt Test defines the
+# folder of each target (QT_TESTCASE_BUILDDIR, _SOURCEDIR) and GCC refuses a header
+# precompiled under other values.
+function(mensura_test_headers out)
+  file(RELATIVE_PATH folder "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}")
+  string(MAKE_C_IDENTIFIER "${folder}" id)
+  set(target mensura_test_headers_${id})
+  if(NOT TARGET ${target})
+    add_executable(${target} "${PROJECT_SOURCE_DIR}/tests/pch/TestHeaders.cpp")
+    target_link_libraries(${target} PRIVATE mensura_core mensura_warnings Qt6::Test)
+    target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}")
+    target_compile_definitions(${target} PRIVATE ${MENSURA_TEST_DEFINITIONS})
+    target_precompile_headers(${target} PRIVATE
+      <QtTest> <QTemporaryDir> <Eigen/Core> <Eigen/Geometry> <Eigen/SparseCore>
+      <algorithm> <cmath> <filesystem> <fstream> <functional> <map> <memory> <optional>
+      <random> <set> <sstream> <string> <vector>)
+  endif()
+  set(${out} ${target} PARENT_SCOPE)
+endfunction()
+
 # mensura_add_test(<name> SOURCES <files...> [LIBRARIES <libs...>] [LABELS <labels...>] [GUI])
 function(mensura_add_test name)
   cmake_parse_arguments(ARG "GUI" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
@@ -46,11 +74,13 @@ function(mensura_add_test name)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE mensura_core mensura_warnings Qt6::Test ${ARG_LIBRARIES})
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}")
-  target_compile_definitions(${name} PRIVATE
-    MENSURA_TEST_DATA_DIR="${MENSURA_TEST_DATA_DIR}"
-    MENSURA_SHARED_DATA_DIR="${MENSURA_SHARED_DATA_DIR}"
-    MENSURA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MENSURA_CLI="$<TARGET_FILE:mensura-cli>")
+  target_compile_definitions(${name} PRIVATE ${MENSURA_TEST_DEFINITIONS})
+  # Qt Widgets and VTK bring defines of their own (QT_WIDGETS_LIB changes what <QtTest> holds).
+  if(NOT ARG_GUI AND NOT "mensura_ui" IN_LIST ARG_LIBRARIES
+     AND NOT "mensura_render" IN_LIST ARG_LIBRARIES)
+    mensura_test_headers(headers)
+    target_precompile_headers(${name} REUSE_FROM ${headers})
+  endif()
   if(ARG_GUI)
     mensura_xvfb_run(xvfb)
     add_test(NAME ${name} COMMAND ${xvfb} $<TARGET_FILE:${name}>)

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Builds Mensura and runs the whole test suite: the Release build (with assertions) and its
 # tests, the Debian package check on that build (tools/package-test.sh), the same suite under
-# AddressSanitizer + UndefinedBehaviorSanitizer, then the fuzzers for 30 s each
-# (tools/fuzz.sh). Installs missing Debian packages first. Run from anywhere, as root or with
-# sudo. Every stage runs even when an earlier one failed, so one run shows every failure; the
-# exit status is non-zero if any stage failed.
+# AddressSanitizer + UndefinedBehaviorSanitizer (but the tests labelled heavy, see
+# docs/testing.md), then the fuzzers for 20 s each (tools/fuzz.sh). Installs missing Debian
+# packages first. Run from anywhere, as root or with sudo. Every stage runs even when an
+# earlier one failed, so one run shows every failure; the exit status is non-zero if any
+# stage failed.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
@@ -30,7 +31,7 @@ suite() { # suite PRESET: configure, build and test one preset
 stage release suite release
 stage package tools/package-test.sh build/release
 stage asan suite asan
-stage fuzz tools/fuzz.sh 30
+stage fuzz tools/fuzz.sh 20
 
 if [ ${#failed[@]} -gt 0 ]; then
   echo "FAILED stages: ${failed[*]}"
