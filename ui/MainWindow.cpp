@@ -467,6 +467,28 @@ void MainWindow::updateStatus() {
             .arg(unusual ? tr(" Beyond P99 the body is unlike every training body and may "
                               "look unrealistic.")
                          : QString()));
+    // A body that fails a plausibility check (a fin, a surface through itself, legs of two
+    // lengths) is wrong to the eye whatever its errors: say so first, and what failed.
+    if (!r.plausibility.checks.empty() && !r.plausibility.plausible()) {
+      QStringList failures;
+      for (const std::string& f : r.plausibility.failures())
+        failures << QString::fromStdString(f);
+      shapeNote_->setText(tr("Body: not plausible"));
+      shapeNote_->setStyleSheet("color: rgb(200,0,0); font-weight: bold;");
+      shapeNote_->setToolTip(tr("The body fails these checks against the training bodies: %1. "
+                                "Its measurements may be met, but it does not look like a "
+                                "person; check the targets for values that contradict each "
+                                "other.")
+                                 .arg(failures.join("; ")));
+    }
+    if (r.stage2.rejected)
+      statusText_->setText(statusText_->text() +
+                           tr("; stage 2 not kept: %1")
+                               .arg(QString::fromStdString(r.stage2.rejectedBecause)));
+    else if (r.stage2.lambda > session_.parameters().lambda)
+      statusText_->setText(statusText_->text() +
+                           tr("; stage 2 smoothed harder (lambda %1) to keep the body human")
+                               .arg(r.stage2.lambda, 0, 'f', 2));
     // A permanent status-bar widget keeps the width of its first text unless told otherwise.
     shapeNote_->setMinimumWidth(shapeNote_->sizeHint().width());
   }

@@ -1,6 +1,7 @@
 #include "ui/Report.h"
 
 #include "core/io/Json.h"
+#include "core/io/PlausibilityJson.h"
 
 #include <cstdio>
 
@@ -11,6 +12,7 @@ Report makeReport(const Model& model, const PredictionResult& result, const Desi
   report.design = design;
   report.method = toString(result.method);
   report.mahalanobis = result.mahalanobis;
+  report.plausibility = result.plausibility;
   report.milliseconds =
       result.featureAnalysis.milliseconds + result.stage1.milliseconds + result.stage2.milliseconds;
   for (std::size_t i = 0; i < result.measurements.size(); ++i) {
@@ -61,6 +63,7 @@ JsonValue reportToJson(const Report& report) {
   root.set("method", report.method);
   root.set("mahalanobis", report.mahalanobis);
   root.set("milliseconds", report.milliseconds);
+  root.set("plausibility", plausibilityToJson(report.plausibility));
   root.set("design", designToJson(report.design));
   JsonValue rows = JsonValue::array();
   for (const ReportRow& r : report.rows) {

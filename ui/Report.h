@@ -28,6 +28,7 @@ struct Report {
   std::string method;
   double mahalanobis = 0;
   double milliseconds = 0;
+  Plausibility plausibility; // of the body (core/model/Plausibility)
   std::vector<ReportRow> rows;
 };
 

@@ -5,6 +5,9 @@
 
 #include "core/measure/Linearisation.h"
 #include "core/mesh/TriangleMesh.h"
+#include "core/model/Plausibility.h"
+
+#include <algorithm>
 
 #include <Eigen/Core>
 #include <functional>
@@ -55,6 +58,17 @@ struct PredictionParameters {
   int stage1MeshInterval = 1;
 };
 
+// The smoothness weights stage 2 tries in turn: the one asked for, then stronger ones while its
+// result fails a plausibility check its start passes. Stronger smoothing keeps the body closer
+// to the stage-1 shape, which is in the shape space; 0.9 still leaves the measurements a tenth
+// of the energy. (The paper's lambda = 1 for tape measurements would be stage 1 alone.)
+inline std::vector<double> stage2LambdaSchedule(double asked) {
+  std::vector<double> out{asked};
+  for (const double stronger : {0.5, 0.9})
+    if (stronger > out.back()) out.push_back(stronger);
+  return out;
+}
+
 // One entry per measurement of the model, in model order; nullopt = not set, to be inferred.
 using Targets = std::vector<std::optional<double>>;
 
@@ -94,6 +108,7 @@ struct StageReport {
   // shrunk towards the mean.
   bool rejected = false;
   std::string rejectedBecause; // why, for reports; empty when kept
+  double lambda = 0.0; // stage 2: the smoothness weight of its last attempt (stage2LambdaSchedule)
 };
 
 struct PredictionResult {
@@ -104,6 +119,7 @@ struct PredictionResult {
   std::vector<MeasurementOutcome> measurements;
   StageReport featureAnalysis, stage1, stage2;
   double mahalanobis = 0.0; // of the final shape's projection onto the PCA space
+  Plausibility plausibility; // of the final shape; no checks for a model without its reference
   // Every measurement linearised on the final shape (model order): the segments the overlays
   // draw and the values reported, so that nobody measures the result again.
   std::vector<Linearisation> linearisations;

@@ -12,6 +12,7 @@
 #include "core/model/FeatureAnalysis.h"
 #include "core/model/FeatureAnalysisShape.h"
 #include "core/model/MeasurementInference.h"
+#include "core/model/Plausibility.h"
 #include "core/model/ScaledBasis.h"
 #include "core/model/ShapeSpace.h"
 
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -49,7 +51,33 @@ struct Measured {
   int defects = 0; // measurements whose value is not what they name (MeasurementDefect)
 
   bool sound() const { return defects == 0; }
+  std::vector<MeasurementDefect> defectList() const {
+    std::vector<MeasurementDefect> out;
+    for (const Linearisation& l : linearisations)
+      out.push_back(l.defect);
+    return out;
+  }
 };
+
+// The checks `body` fails that `start` passes: what a stage broke.
+std::vector<std::string> newFailures(const Plausibility& body, const Plausibility& start) {
+  std::vector<std::string> out;
+  for (const PlausibilityCheck& c : body.checks) {
+    if (c.passed) continue;
+    const bool failedBefore =
+        std::any_of(start.checks.begin(), start.checks.end(),
+                    [&](const PlausibilityCheck& s) { return s.name == c.name && !s.passed; });
+    if (!failedBefore) out.push_back(c.name + " (" + c.detail + ")");
+  }
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items)
+    out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
 
 // What one predict() call's stages share: the given targets and how to measure against them.
 struct Call {
@@ -136,11 +164,14 @@ struct Predictor::Impl {
   mutable std::unique_ptr<SmoothnessSolver> solver;
   ScaledBasis scaled; // A diag(sd), row-major: stage 1 gathers its rows, shapeOf multiplies
   FeatureAnalysisShape featureAnalysisShape; // measurements to vertices, composed through scaled
+  std::optional<PlausibilityJudge> judge;    // absent for a model without its reference
 
   explicit Impl(std::shared_ptr<const Model> m)
       : model(std::move(m)), measurer(model->faces, model->measurementSet),
         topology(model->faces, model->vertexCount()), smoothness(topology),
-        scaled(scaledBasis(model->shapeSpace)), featureAnalysisShape(*model, scaled) {}
+        scaled(scaledBasis(model->shapeSpace)), featureAnalysisShape(*model, scaled) {
+    if (model->plausibility.vertexBend.size() == model->vertexCount()) judge.emplace(*model, scaled);
+  }
 
   Vertices shapeOf(const Eigen::VectorXd& z) const {
     return shapeFromNormalised(model->shapeSpace, scaled, z);
@@ -158,6 +189,11 @@ struct Predictor::Impl {
     Measured measured;
   };
 
+  Plausibility assess(const State& s) const {
+    return judge ? judge->assess(*s.shape, s.measured.values, s.measured.defectList())
+                 : Plausibility{};
+  }
+
   PredictionResult predict(const Targets& targets, const PredictionParameters& parameters,
                            const ProgressCallback& progress,
                            const CancellationToken& cancel) const;
@@ -166,7 +202,13 @@ struct Predictor::Impl {
   // Stage 1 (§4.1): E_m over the normalised weights, relinearised s times, within |z| <= l.
   State shapeSpaceStage(const Call& call, const State& start, StageReport& report) const;
   // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
-  State vertexStage(const Call& call, const State& start, StageReport& report) const;
+  // When its result fails a plausibility check that its start passes (a fin pulled out to
+  // stretch a hull), it runs again with a stronger smoothness weight (stage2LambdaSchedule),
+  // and is rejected if every weight breaks the body.
+  State vertexStage(const Call& call, const State& start, const Plausibility& startPlausibility,
+                    StageReport& report) const;
+  State vertexStageWith(const Call& call, const State& start, double lambda,
+                        StageReport& report) const;
 };
 
 Predictor::Impl::State Predictor::Impl::featureAnalysis(const Call& call,
@@ -241,7 +283,27 @@ Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const 
 }
 
 Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const State& start,
+                                                    const Plausibility& startPlausibility,
                                                     StageReport& report) const {
+  std::string broke;
+  for (const double lambda : stage2LambdaSchedule(call.parameters.lambda)) {
+    StageReport attempt;
+    State result = vertexStageWith(call, start, lambda, attempt);
+    attempt.lambda = lambda;
+    attempt.iterations += report.iterations; // the work of every attempt counts
+    report = attempt;
+    if (attempt.rejected || !judge) return result; // kept the start, or nothing to judge by
+    const std::vector<std::string> failures = newFailures(assess(result), startPlausibility);
+    if (failures.empty()) return result;
+    broke = joined(failures);
+  }
+  report.rejected = true;
+  report.rejectedBecause = "every smoothness weight made the body implausible: " + broke;
+  return start;
+}
+
+Predictor::Impl::State Predictor::Impl::vertexStageWith(const Call& call, const State& start,
+                                                        double lambda, StageReport& report) const {
   const PredictionParameters& parameters = call.parameters;
   const SmoothnessSolver* solver =
       parameters.stage2Solver == Stage2Solver::GaussNewton ? &smoothnessSolver() : nullptr;
@@ -250,7 +312,7 @@ Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const Stat
   std::optional<MeasurementEnergy> energy = call.energyOf(start.measured.linearisations, x);
   for (int r = 0; r < parameters.s && energy; ++r) {
     call.cancel.throwIfCancelled();
-    const VertexFit stage(topology, smoothness, solver, *energy, reference, parameters.lambda);
+    const VertexFit stage(topology, smoothness, solver, *energy, reference, lambda);
     const auto observer = [&](int iteration, const Eigen::VectorXd& at, double e) {
       call.cancel.throwIfCancelled();
       if (!call.progress) return;
@@ -260,7 +322,7 @@ Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const Stat
     };
     TerminationCriteria stop = call.criteria;
     stop.negligibleEnergy =
-        (1.0 - parameters.lambda) * energy->negligibleValue(parameters.relativeEnergyTolerance);
+        (1.0 - lambda) * energy->negligibleValue(parameters.relativeEnergyTolerance);
     const Vertices before = x;
     const MinimiserReport done = solver ? stage.minimiseGaussNewton(x, stop, observer, call.cancel)
                                         : stage.minimiseLbfgs(x, stop, observer);
@@ -336,7 +398,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
 
   if (parameters.method == Method::Full && call.fitting()) {
     const StageClock stage2;
-    state = vertexStage(call, state, result.stage2);
+    state = vertexStage(call, state, assess(state), result.stage2);
     stage2.stop(result.stage2);
     result.stage2.misfit = state.measured.misfit;
     record(state, &MeasurementOutcome::achieved);
@@ -344,6 +406,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
                 result.stage2.finalEnergy, state.shape, true);
   }
   result.vertices = *state.shape;
+  result.plausibility = assess(state);
   result.linearisations = std::move(state.measured.linearisations);
   // Shapes of the shape space are their own projection (up to the basis' float rounding).
   result.mahalanobis = parameters.method == Method::Full && call.fitting()

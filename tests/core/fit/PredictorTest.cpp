@@ -2,6 +2,9 @@
 
 #include "FitTestSupport.h"
 #include "core/model/MeasurementInference.h"
+#include "core/model/Plausibility.h"
+#include "core/model/ScaledBasis.h"
+#include "core/measure/Measurer.h"
 #include "core/model/ShapeSpace.h"
 #include "core/model/Training.h"
 
@@ -148,6 +151,47 @@ private slots:
       QVERIFY(std::abs(gn.measurements[i].achieved - lb.measurements[i].achieved) < 2.0);
     }
     QVERIFY(gn.stage2.finalEnergy <= lb.stage2.finalEnergy * 1.0001);
+  }
+
+  // Stage 2 may leave the shape space, but must not make the body less human than its start:
+  // with targets far beyond the population and almost no smoothing, every check the final body
+  // fails, its stage-1 shape failed too. The guard raised lambda or kept stage 1 to get there.
+  void stage2NeverMakesTheBodyImplausible() {
+    const ScaledBasis basis = scaledBasis(model_->shapeSpace);
+    const PlausibilityJudge judge(*model_, basis);
+    const Measurer measurer(model_->faces, model_->measurementSet);
+    const auto assess = [&](const Vertices& v) {
+      Eigen::VectorXd values(model_->measurementCount());
+      std::vector<MeasurementDefect> defects;
+      for (int i = 0; i < model_->measurementCount(); ++i) {
+        const Linearisation l = measurer.linearise(i, v);
+        values(i) = l.value;
+        defects.push_back(l.defect);
+      }
+      return judge.assess(v, values, defects);
+    };
+    int guarded = 0;
+    for (int i = 0; i < model_->measurementCount(); ++i)
+      for (const double factor : {0.55, 1.8}) {
+        Targets t(std::size_t(model_->measurementCount()));
+        t[std::size_t(i)] = factor * model_->measurementStatistics.mean(i);
+        PredictionParameters p;
+        p.lambda = 0.01;
+        const PredictionResult r = predictor_->predict(t, p);
+        const Plausibility start = assess(r.stage1Vertices);
+        for (const PlausibilityCheck& c : r.plausibility.checks) {
+          if (c.passed) continue;
+          const auto before = std::find_if(start.checks.begin(), start.checks.end(),
+                                           [&](const PlausibilityCheck& s) { return s.name == c.name; });
+          QVERIFY2(before != start.checks.end() && !before->passed,
+                   qPrintable(QString::fromStdString(model_->measurementSet.measurements[std::size_t(i)].name +
+                                                     ": stage 2 broke " + c.name + " (" + c.detail + ")")));
+        }
+        QCOMPARE(r.plausibility.plausible(), assess(r.vertices).plausible());
+        if (r.stage2.lambda > p.lambda || r.stage2.rejectedBecause.find("implausible") != std::string::npos)
+          ++guarded;
+      }
+    QVERIFY2(guarded > 0, "no target made stage 2 implausible: the guard was not exercised");
   }
 
   void unsetMeasurementsAreInferred() {
