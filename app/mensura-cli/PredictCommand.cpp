@@ -19,7 +19,9 @@
 #include "core/io/MeasurementTargetsFile.h"
 #include "core/io/MeshExport.h"
 #include "core/io/ModelFile.h"
+#include "core/io/PlausibilityJson.h"
 #include "core/io/UniqueFileNames.h"
+#include "core/population/BuiltInPopulation.h"
 
 #include <algorithm>
 #include <atomic>
@@ -28,6 +30,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <system_error>
 #include <thread>
 
@@ -70,22 +73,27 @@ JsonValue reportOf(const Model& model, const PredictionParameters& p, const Pred
     e.set("afterStage1", o.afterStage1);
     e.set("final", o.achieved);
     if (!o.inferred) e.set("absError", std::abs(o.error()));
+    if (o.defect != MeasurementDefect::None) e.set("defect", describe(o.defect));
   }
   JsonValue& stages = doc.set("stages", JsonValue::object());
-  const auto stage = [&](const char* name, const StageReport& s) {
+  const auto stage = [&](const char* name, const StageReport& s) -> JsonValue& {
     JsonValue& v = stages.set(name, JsonValue::object());
     v.set("ms", s.milliseconds);
     v.set("iterations", s.iterations);
     v.set("finalEnergy", s.finalEnergy);
+    v.set("rejected", s.rejected);
+    if (s.rejected) v.set("rejectedBecause", s.rejectedBecause);
+    return v;
   };
   stage("featureAnalysis", r.featureAnalysis);
   stage("stage1", r.stage1);
-  stage("stage2", r.stage2);
+  stage("stage2", r.stage2).set("lambda", r.stage2.lambda);
   doc.set("mahalanobis", r.mahalanobis);
+  doc.set("plausibility", plausibilityToJson(r.plausibility));
   return doc;
 }
 
-void printSummary(const Model& model, const PredictionResult& r) {
+void printSummary(const Model& model, const PredictionParameters& p, const PredictionResult& r) {
   std::printf("%-30s %10s %10s %10s %10s %9s\n", "measurement", "target", "fa", "stage 1",
               "final", "error");
   for (std::size_t i = 0; i < r.measurements.size(); ++i) {
@@ -101,7 +109,90 @@ void printSummary(const Model& model, const PredictionResult& r) {
               "(%d iterations), stage 2 %.1f ms (%d iterations); Mahalanobis distance %.2f\n",
               r.featureAnalysis.milliseconds, r.stage1.milliseconds, r.stage1.iterations,
               r.stage2.milliseconds, r.stage2.iterations, r.mahalanobis);
+  for (const auto& [name, stage] : {std::pair{"feature analysis", &r.featureAnalysis},
+                                    std::pair{"stage 1", &r.stage1}, std::pair{"stage 2", &r.stage2}})
+    if (stage->rejected) std::printf("%s not kept: %s\n", name, stage->rejectedBecause.c_str());
+  if (r.stage2.lambda > 0 && !r.stage2.rejected && r.stage2.lambda != p.lambda)
+    std::printf("stage 2 kept with lambda %.2f: lambda %.2f made the body implausible\n",
+                r.stage2.lambda, p.lambda);
+  if (!r.plausibility.checks.empty()) {
+    const std::vector<std::string> failures = r.plausibility.failures();
+    std::string text;
+    for (const std::string& f : failures)
+      text += (text.empty() ? "" : "; ") + f;
+    std::printf("body: %s\n", failures.empty() ? "plausible (every check passed)"
+                                               : ("NOT plausible: " + text).c_str());
+  }
 }
+
+// Which model predicts a body: --model's, else the built-in model of the body's sex (--sex,
+// else the CSV row's Gender or the targets file's "sex", else mixed), made and cached on first
+// use. A model of one sex given a body of the other still predicts, but says so once.
+class ModelChoice {
+public:
+  explicit ModelChoice(const CommandLine& cl) : quiet_(cl.given("quiet")) {
+    if (cl.given("sex")) {
+      const auto sex = sexMixFromString(cl.text("sex"));
+      if (!sex) throw UsageError("--sex must be female, male or mixed, not '" + cl.text("sex") + "'");
+      sexOption_ = *sex;
+    }
+    if (cl.given("model")) given_ = std::make_shared<const Model>(readModel(cl.text("model")));
+  }
+
+  // bodySex: in, "female", "male", "mixed" or "" (not known). Not thread-safe.
+  std::shared_ptr<const Model> modelFor(const std::string& bodySex) {
+    const std::string sex = sexOption_ ? toString(*sexOption_) : bodySex;
+    if (given_) {
+      if ((sex == "female" || sex == "male") && (given_->sex == "female" || given_->sex == "male") &&
+          sex != given_->sex && mismatches_++ == 0)
+        std::fprintf(stderr,
+                     "mensura-cli predict: warning: a %s body goes through '%s', a model of %s "
+                     "bodies; leave --model out to use the built-in model of its sex\n",
+                     sex.c_str(), given_->name.c_str(), given_->sex.c_str());
+      return given_;
+    }
+    const synth::SexMix mix = sexMixFromString(sex).value_or(synth::SexMix::Mixed);
+    std::shared_ptr<const Model>& model = builtIn_[mix];
+    if (!model) model = loadBuiltIn(mix);
+    return model;
+  }
+
+  // The sex of a CSV row's body (sexOfCsvRow). A Gender cell that is neither is an error only
+  // when it would choose the model.
+  std::string bodySexOf(const CsvTable& table, std::size_t row) const {
+    try {
+      return sexOfCsvRow(table, row);
+    } catch (const InputError&) {
+      if (!given_ && !sexOption_) throw;
+      return "";
+    }
+  }
+
+private:
+  std::shared_ptr<const Model> loadBuiltIn(synth::SexMix sex) const {
+    const fs::path cache = defaultModelCacheDirectory();
+    const fs::path file = cache.empty() ? fs::path() : builtInModelCacheFile(cache, sex);
+    std::error_code error;
+    if (!quiet_ && (file.empty() || !fs::exists(file, error)))
+      std::fprintf(stderr,
+                   "mensura-cli predict: making the built-in %s model (a few minutes, once; "
+                   "cached in %s)\n",
+                   toString(sex), cache.empty() ? "no folder: HOME is not set" : cache.c_str());
+    ProgressLine progress(quiet_);
+    auto model = builtInModel(sex, cache, [&](const std::string& step, int done, int total) {
+      progress.update(step, done, total);
+    });
+    progress.clear();
+    if (!quiet_) std::fprintf(stderr, "mensura-cli predict: the built-in %s model\n", toString(sex));
+    return model;
+  }
+
+  bool quiet_;
+  std::optional<synth::SexMix> sexOption_;
+  std::shared_ptr<const Model> given_;
+  std::map<synth::SexMix, std::shared_ptr<const Model>> builtIn_;
+  int mismatches_ = 0;
+};
 
 BodyAxes axesOf(const Model& model) {
   return {model.measurementSet.up, model.measurementSet.front};
@@ -135,21 +226,24 @@ std::vector<std::string> bodyFileNames(const CsvTable& table, const std::string&
   return files;
 }
 
-int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
-               const PredictionParameters& p) {
+int predictAll(const CommandLine& cl, ModelChoice& models, const PredictionParameters& p) {
   const std::string format = cl.text("format");
   if (format == "off" || !isWritableMesh("body." + format))
     throw UsageError("--format must be ply, obj, stl or glb, not '" + format + "'");
   const ExportOptions exporting = exportOptions(cl);
   const int threadsAsked = cl.integer("threads", 0, maxThreads);
   const CsvTable table = CsvTable::read(cl.required("csv"));
-  requireMeasurementColumns(table, model->measurementSet);
   const std::size_t rows = table.rowCount();
   // Read every row first, so a bad cell stops the run before any work.
+  std::vector<std::shared_ptr<const Model>> rowModels;
   std::vector<Targets> targets;
-  for (std::size_t row = 0; row < rows; ++row)
+  for (std::size_t row = 0; row < rows; ++row) {
+    rowModels.push_back(models.modelFor(models.bodySexOf(table, row)));
+    const Model& model = *rowModels.back();
+    if (row == 0) requireMeasurementColumns(table, model.measurementSet);
     targets.push_back(
-        targetsFromCsvRow(table, row, model->measurementSet, &model->measurementStatistics));
+        targetsFromCsvRow(table, row, model.measurementSet, &model.measurementStatistics));
+  }
   const std::vector<std::string> files = bodyFileNames(table, format);
   const fs::path dir = cl.required("out-dir");
   std::error_code error;
@@ -157,7 +251,9 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
   if (error) throw InputError(dir.string(), "cannot be created: " + error.message());
   resolveExportSpace(dir, *meshFormatOf("body." + format), exporting); // glTF: metres, +Y
 
-  const Predictor predictor(model, false); // stage 2 factorises once, on first use
+  std::map<const Model*, Predictor> predictors; // stage 2 factorises once, on first use
+  for (const auto& model : rowModels)
+    if (!predictors.contains(model.get())) predictors.emplace(model.get(), Predictor(model, false));
   std::vector<JsonValue> reports(rows);
   std::vector<std::exception_ptr> failures(rows);
   std::atomic<std::size_t> next{0}, done{0}, written{0};
@@ -165,10 +261,11 @@ int predictAll(const CommandLine& cl, const std::shared_ptr<const Model>& model,
   const auto work = [&] {
     for (std::size_t row = next++; row < rows; row = next++) {
       try {
-        const PredictionResult r = predictor.predict(targets[row], p);
-        exportMesh(dir / files[row], {r.vertices, model->faces}, axesOf(*model), exporting);
+        const Model& model = *rowModels[row];
+        const PredictionResult r = predictors.at(&model).predict(targets[row], p);
+        exportMesh(dir / files[row], {r.vertices, model.faces}, axesOf(model), exporting);
         ++written;
-        reports[row] = reportOf(*model, p, r, table.source() + " row " + std::to_string(row + 1));
+        reports[row] = reportOf(model, p, r, table.source() + " row " + std::to_string(row + 1));
         reports[row].set("mesh", (dir / files[row]).string());
       } catch (...) {
         failures[row] = std::current_exception();
@@ -210,7 +307,11 @@ int runPredict(int argc, char** argv) {
   CommandLine cl("mensura-cli predict",
                  "predict a body with the given measurements (feature analysis, then the two\n"
                  "refinement stages of Wuhrer & Shu); unset measurements are inferred");
-  cl.option("model", "MODEL", "model file from mensura-cli train")
+  cl.option("model", "MODEL",
+            "model file from mensura-cli train; without it, the built-in model of the body's sex")
+      .option("sex", "female|male|mixed",
+              "the built-in model to use; default: the CSV row's Gender, else the targets "
+              "file's \"sex\", else mixed")
       .option("measurements", "M.json", "{\"units\":\"mm\",\"values\":{\"stature\":1755,...}}")
       .option("csv", "FILE", "instead of --measurements: an ANSUR II style CSV (mm)")
       .option("row", "N", "with --csv: the data row to use, 1 = the first after the header")
@@ -241,20 +342,24 @@ int runPredict(int argc, char** argv) {
   if (cl.given("out")) // before the model loads: glTF is metres and +Y
     resolveExportSpace(cl.text("out"), *meshFormatOf(cl.text("out")), exporting);
 
-  const auto model = std::make_shared<const Model>(readModel(cl.required("model")));
-  if (cl.given("all")) return predictAll(cl, model, p);
+  ModelChoice models(cl);
+  if (cl.given("all")) return predictAll(cl, models, p);
 
   Targets targets;
   std::string source;
+  std::shared_ptr<const Model> model;
   if (fromJson) {
     source = cl.text("measurements");
-    targets = readMeasurementTargetsFile(source, model->measurementSet,
-                                         &model->measurementStatistics);
+    const JsonDocument doc = readJsonFile(source);
+    model = models.modelFor(sexOfTargets(doc));
+    targets = parseMeasurementTargets(doc, model->measurementSet, &model->measurementStatistics);
   } else {
     const CsvTable table = CsvTable::read(cl.text("csv"));
-    requireMeasurementColumns(table, model->measurementSet);
     const int row = cl.integer("row");
     if (row < 1) throw UsageError("--row counts from 1 (the first row after the header)");
+    const bool inTable = std::size_t(row) <= table.rowCount(); // else targetsFromCsvRow says so
+    model = models.modelFor(inTable ? models.bodySexOf(table, std::size_t(row - 1)) : "");
+    requireMeasurementColumns(table, model->measurementSet);
     targets = targetsFromCsvRow(table, std::size_t(row - 1), model->measurementSet,
                                 &model->measurementStatistics);
     source = table.source() + " row " + std::to_string(row);
@@ -266,7 +371,7 @@ int runPredict(int argc, char** argv) {
       Predictor(model, false).predict(targets, p); // stage 2 factorises on first use
   exportMesh(cl.text("out"), {r.vertices, model->faces}, axesOf(*model), exporting);
   if (cl.given("report")) writeJsonFile(cl.text("report"), reportOf(*model, p, r, source));
-  if (!cl.given("quiet")) printSummary(*model, r);
+  if (!cl.given("quiet")) printSummary(*model, p, r);
   return 0;
 }
 

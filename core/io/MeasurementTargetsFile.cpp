@@ -5,6 +5,7 @@
 #include "core/population/BodyMeasurements.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -53,7 +54,8 @@ std::vector<int> measurementsNamed(const std::string& name, const MeasurementSet
 Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& set,
                                 const MeasurementStatistics* statistics) {
   const JsonNode root = doc.root();
-  root.allowOnly({"units", "values"});
+  root.allowOnly({"units", "values", "sex"});
+  sexOfTargets(doc); // checked here too, so that a bad "sex" is refused wherever it is read
   const std::string& units = root.get("units").asOneOf({"mm", "cm", "m", "in"});
   const double toMm = units == "mm" ? 1.0 : units == "cm" ? 10.0 : units == "m" ? 1000.0 : 25.4;
   const JsonNode values = root.get("values");
@@ -79,6 +81,29 @@ Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& s
     }
   }
   return targets;
+}
+
+std::string sexOfTargets(const JsonDocument& doc) {
+  const JsonNode root = doc.root();
+  if (!root.has("sex")) return "";
+  return root.get("sex").asOneOf({"female", "male", "mixed"});
+}
+
+std::string sexOfCsvRow(const CsvTable& table, std::size_t row) {
+  const auto column = table.findColumn("gender");
+  if (!column) return "";
+  std::string cell = table.cell(row, *column);
+  for (char& c : cell)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  cell.erase(0, cell.find_first_not_of(" \t"));
+  cell.erase(cell.find_last_not_of(" \t") + 1);
+  if (cell.empty()) return "";
+  if (cell == "female" || cell == "f" || cell == "woman") return "female";
+  if (cell == "male" || cell == "m" || cell == "man") return "male";
+  throw InputError(table.source(),
+                   "row " + std::to_string(row + 1) + ": Gender is '" + table.cell(row, *column) +
+                       "'; expected Female or Male (or leave it blank)",
+                   table.line(row));
 }
 
 Targets readMeasurementTargetsFile(const std::filesystem::path& file, const MeasurementSet& set,

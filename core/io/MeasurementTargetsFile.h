@@ -40,6 +40,15 @@ Targets readMeasurementTargetsFile(const std::filesystem::path& file, const Meas
                                    const MeasurementStatistics* statistics = nullptr,
                                    const Limits& limits = defaultLimits);
 
+// A targets file may say whose measurements they are: "sex": "female" | "male" | "mixed". Returns
+// that, or "" when absent; throws InputError (with the line) for any other value.
+std::string sexOfTargets(const JsonDocument& doc);
+
+// The sex of a CSV row from its Gender column (ANSUR II's "Female" / "Male", any case, or F / M):
+// "female", "male", or "" when the table has no such column or the cell is blank. Throws
+// InputError naming the file and line for any other value.
+std::string sexOfCsvRow(const CsvTable& table, std::size_t row);
+
 // {"units":"mm","values":{...}} with the set values, in model order.
 JsonValue measurementTargetsToJson(const Targets& targets, const MeasurementSet& set);
 

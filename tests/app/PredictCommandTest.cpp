@@ -4,6 +4,7 @@
 // model from another format version, each naming the file, with a non-zero exit.
 #include "core/io/Json.h"
 #include "core/io/MeshFile.h"
+#include "core/population/BuiltInPopulation.h"
 #include "tests/app/CliRun.h"
 
 #include <QFile>
@@ -11,6 +12,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace mensura;
 
@@ -168,6 +170,65 @@ private slots:
                file("glbs"), "--format", "glb", "--quiet"});
     QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     QVERIFY(QFile::exists(file("glbs/a.glb")) && QFile::exists(file("glbs/b.glb")));
+  }
+
+  // Without --model the built-in model of the body's sex predicts: --sex, else the row's
+  // Gender, else the targets file's "sex", else mixed. The cache is seeded with the test model
+  // under the built-in names, so nothing is generated here.
+  void withoutAModelTheBuiltInModelOfTheBodysSexPredicts() {
+    QTemporaryDir cacheHome;
+    const std::filesystem::path models =
+        std::filesystem::path(cacheHome.path().toStdString()) / "mensura" / "models";
+    std::filesystem::create_directories(models);
+    for (const synth::SexMix sex : {synth::SexMix::Female, synth::SexMix::Male, synth::SexMix::Mixed})
+      std::filesystem::copy_file(model_.toStdString(), builtInModelCacheFile(models, sex));
+    const auto run = [&](const QStringList& arguments) {
+      QProcess process;
+      QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+      env.insert("XDG_CACHE_HOME", cacheHome.path());
+      process.setProcessEnvironment(env);
+      process.start(MENSURA_CLI, arguments);
+      process.waitForFinished(60000);
+      return Run{process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
+                 QString::fromUtf8(process.readAllStandardError())};
+    };
+    writeText(file("people.csv"), "subjectid,Gender,stature\na,Female,1150\nb,Male,1250\n");
+    const QStringList row{"predict", "--csv", file("people.csv"), "--out", file("p.ply"), "--row"};
+    Run r = run(row + QStringList{"1"});
+    QVERIFY2(r.exitCode == 0 && r.err.contains("the built-in female model"), qPrintable(r.err));
+    r = run(row + QStringList{"2"});
+    QVERIFY2(r.exitCode == 0 && r.err.contains("the built-in male model"), qPrintable(r.err));
+    r = run(row + QStringList{"2", "--sex", "mixed"});
+    QVERIFY2(r.exitCode == 0 && r.err.contains("the built-in mixed model"), qPrintable(r.err));
+    // Every row, each through its own sex's model.
+    r = run({"predict", "--csv", file("people.csv"), "--all", "--out-dir", file("people")});
+    QVERIFY2(r.exitCode == 0 && r.err.contains("the built-in female model") &&
+                 r.err.contains("the built-in male model"),
+             qPrintable(r.err));
+    QVERIFY(QFile::exists(file("people/a.ply")) && QFile::exists(file("people/b.ply")));
+    writeText(file("sex.json"), R"({"units":"mm","sex":"male","values":{"stature":1200}})");
+    r = run({"predict", "--measurements", file("sex.json"), "--out", file("s.ply")});
+    QVERIFY2(r.exitCode == 0 && r.err.contains("the built-in male model"), qPrintable(r.err));
+    writeText(file("nosex.json"), R"({"units":"mm","values":{"stature":1200}})");
+    r = run({"predict", "--measurements", file("nosex.json"), "--out", file("s.ply")});
+    QVERIFY2(r.exitCode == 0 && r.err.contains("the built-in mixed model"), qPrintable(r.err));
+    r = run({"predict", "--measurements", file("nosex.json"), "--out", file("s.ply"), "--sex", "x"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--sex must be female, male or mixed"), qPrintable(r.err));
+  }
+
+  // The report says whether the body passed every plausibility check, and each check.
+  void theReportJudgesTheBody() {
+    writeText(file("c2.json"), R"({"units":"mm","values":{"stature":1200}})");
+    const Run run = cli({"predict", "--model", model_, "--measurements", file("c2.json"), "--out",
+                         file("judged.ply"), "--report", file("judged.json"), "--quiet"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const JsonDocument report = readJsonFile(file("judged.json").toStdString());
+    const JsonNode plausibility = report.root().get("plausibility");
+    QVERIFY(plausibility.get("plausible").asBool());
+    QCOMPARE(plausibility.get("selfIntersections").asNumber(), 0.0);
+    QVERIFY(plausibility.get("checks").size() >= 3);
+    QVERIFY(report.root().get("stages").get("stage2").get("lambda").asNumber() >= 0.1);
   }
 
   void badTolerancesAreUsageErrors() {

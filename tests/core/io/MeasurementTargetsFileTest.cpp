@@ -138,6 +138,37 @@ private slots:
     QVERIFY(!t[1]); // blank: not measured, inferred
     QVERIFY(!t[2]);
   }
+
+  // ANSUR II's Gender column chooses a model of that sex; a targets file may say "sex".
+  void sexFromTheGenderColumnAndTheTargetsFile() {
+    const CsvTable table =
+        CsvTable::parse("subjectid,Gender,stature\n1,Female,1600\n2, male ,1800\n3,,1700\n"
+                        "4,F,1650\n5,Other,1700\n",
+                        "t.csv");
+    QCOMPARE(sexOfCsvRow(table, 0), std::string("female"));
+    QCOMPARE(sexOfCsvRow(table, 1), std::string("male"));
+    QCOMPARE(sexOfCsvRow(table, 2), std::string()); // blank: not known
+    QCOMPARE(sexOfCsvRow(table, 3), std::string("female"));
+    try {
+      sexOfCsvRow(table, 4);
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("t.csv:6") && QString(e.what()).contains("'Other'"),
+               e.what());
+    }
+    QCOMPARE(sexOfCsvRow(CsvTable::parse("stature\n1700\n", "t.csv"), 0), std::string());
+
+    const MeasurementSet set = namesOnly({"stature"});
+    const auto doc = [](const std::string& text) { return parseJson(text, "t.json"); };
+    QCOMPARE(sexOfTargets(doc(R"({"units": "mm", "sex": "male", "values": {}})")),
+             std::string("male"));
+    QCOMPARE(sexOfTargets(doc(R"({"units": "mm", "values": {}})")), std::string());
+    QCOMPARE(parse(R"({"units": "mm", "sex": "female", "values": {"stature": 1600}})", set)[0]
+                 .value(),
+             1600.0);
+    QVERIFY_THROWS_EXCEPTION(InputError,
+                             parse(R"({"units": "mm", "sex": "woman", "values": {}})", set));
+  }
 };
 
 QTEST_APPLESS_MAIN(MeasurementTargetsFileTest)
