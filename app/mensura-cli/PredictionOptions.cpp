@@ -19,7 +19,10 @@ void addPredictionOptions(CommandLine& cl) {
               std::string(row.help) + "; " + row.rangeText() + ", default " +
                   shortNumber(row.defaultValue()));
   }
-  cl.flag("paper-stop", "the paper's criteria (4.3) alone: --length-tolerance 0 --misfit-share 0");
+  cl.flag("paper-stop", "the paper's criteria (4.3) alone: --length-tolerance 0 --misfit-share 0")
+      .flag("unguarded", "keep stage 2's body even when it fails a plausibility check that its "
+                         "start passes (the paper's stage 2; default: retry with stronger "
+                         "smoothing, else keep stage 1)");
 }
 
 PredictionParameters predictionParametersFrom(const CommandLine& cl) {
@@ -41,6 +44,7 @@ PredictionParameters predictionParametersFrom(const CommandLine& cl) {
       throw UsageError("--" + std::string(row.option) + " " + *why + ", not '" + text + "'");
     row.set(p, value);
   }
+  p.stage2Guard = !cl.given("unguarded");
   if (cl.given("paper-stop")) {
     if (cl.given("length-tolerance") || cl.given("misfit-share"))
       throw UsageError("--paper-stop turns the length test off; give it or the tolerances");

@@ -56,6 +56,9 @@ struct PredictionParameters {
   // between repeat the last mesh, and 0 sends only the start and end shapes. Results do not
   // depend on it. A GUI at 60k triangles might choose 5.
   int stage1MeshInterval = 1;
+  // Stage 2 is judged and retried with stronger smoothing when it makes the body implausible
+  // (stage2LambdaSchedule). false: the paper's stage 2, kept whatever it does to the body.
+  bool stage2Guard = true;
 };
 
 // The smoothness weights stage 2 tries in turn: the one asked for, then stronger ones while its
@@ -109,6 +112,8 @@ struct StageReport {
   bool rejected = false;
   std::string rejectedBecause; // why, for reports; empty when kept
   double lambda = 0.0; // stage 2: the smoothness weight of its last attempt (stage2LambdaSchedule)
+  // Stage 2: what each weaker attempt broke ("lambda 0.1: fins (...)"), empty if none was retried.
+  std::string retriedBecause;
 };
 
 struct PredictionResult {

@@ -16,8 +16,10 @@
 #include "core/model/ScaledBasis.h"
 #include "core/model/ShapeSpace.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -291,11 +293,16 @@ Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const Stat
     State result = vertexStageWith(call, start, lambda, attempt);
     attempt.lambda = lambda;
     attempt.iterations += report.iterations; // the work of every attempt counts
+    attempt.retriedBecause = report.retriedBecause;
     report = attempt;
-    if (attempt.rejected || !judge) return result; // kept the start, or nothing to judge by
+    if (attempt.rejected || !judge || !call.parameters.stage2Guard)
+      return result; // kept the start, nothing to judge by, or not asked to
     const std::vector<std::string> failures = newFailures(assess(result), startPlausibility);
     if (failures.empty()) return result;
     broke = joined(failures);
+    char weight[32];
+    std::snprintf(weight, sizeof weight, "lambda %g: ", lambda);
+    report.retriedBecause += (report.retriedBecause.empty() ? "" : "; ") + (weight + broke);
   }
   report.rejected = true;
   report.rejectedBecause = "every smoothness weight made the body implausible: " + broke;

@@ -188,8 +188,21 @@ private slots:
                                                      ": stage 2 broke " + c.name + " (" + c.detail + ")")));
         }
         QCOMPARE(r.plausibility.plausible(), assess(r.vertices).plausible());
-        if (r.stage2.lambda > p.lambda || r.stage2.rejectedBecause.find("implausible") != std::string::npos)
+        if (r.stage2.lambda > p.lambda || r.stage2.rejectedBecause.find("implausible") != std::string::npos) {
           ++guarded;
+          QVERIFY(!r.stage2.retriedBecause.empty());
+          // The paper's stage 2 (unguarded) keeps the body the guard refused: it fails a check
+          // that its start passes.
+          p.stage2Guard = false;
+          const PredictionResult paper = predictor_->predict(t, p);
+          QCOMPARE(paper.stage2.lambda, 0.01);
+          QVERIFY(paper.stage2.retriedBecause.empty());
+          bool broke = false;
+          for (const PlausibilityCheck& c : paper.plausibility.checks)
+            for (const PlausibilityCheck& b : start.checks)
+              broke = broke || (c.name == b.name && !c.passed && b.passed);
+          QVERIFY(broke);
+        }
       }
     QVERIFY2(guarded > 0, "no target made stage 2 implausible: the guard was not exercised");
   }
