@@ -17,6 +17,8 @@
 #include "ui/RecoveryFile.h"
 #include "ui/Viewport.h"
 
+#include "core/model/TargetContradictions.h"
+
 #include <QAction>
 #include <QCheckBox>
 #include <QDir>
@@ -480,6 +482,18 @@ void MainWindow::updateStatus() {
                                 "person; check the targets for values that contradict each "
                                 "other.")
                                  .arg(failures.join("; ")));
+    }
+    // Targets that no training body could have together (a crotch near the stature): the body
+    // cannot meet them all, whatever the stages do.
+    const std::vector<TargetContradiction> contradictions =
+        findTargetContradictions(session_.model(), session_.targets());
+    if (!contradictions.empty()) {
+      shapeNote_->setText(tr("Targets contradict"));
+      shapeNote_->setStyleSheet("color: rgb(200,0,0); font-weight: bold;");
+      shapeNote_->setToolTip(
+          tr("These targets cannot be one person's: %1")
+              .arg(QString::fromStdString(
+                  contradictions.front().describe(session_.model(), session_.targets()))));
     }
     if (r.stage2.rejected)
       statusText_->setText(statusText_->text() +

@@ -21,6 +21,7 @@
 #include "core/io/ModelFile.h"
 #include "core/io/PlausibilityJson.h"
 #include "core/io/UniqueFileNames.h"
+#include "core/model/TargetContradictions.h"
 #include "core/population/BuiltInPopulation.h"
 
 #include <algorithm>
@@ -87,9 +88,17 @@ JsonValue reportOf(const Model& model, const PredictionParameters& p, const Pred
   };
   stage("featureAnalysis", r.featureAnalysis);
   stage("stage1", r.stage1);
-  stage("stage2", r.stage2).set("lambda", r.stage2.lambda);
+  JsonValue& stage2 = stage("stage2", r.stage2);
+  stage2.set("lambda", r.stage2.lambda);
+  if (!r.stage2.retriedBecause.empty()) stage2.set("retriedBecause", r.stage2.retriedBecause);
   doc.set("mahalanobis", r.mahalanobis);
   doc.set("plausibility", plausibilityToJson(r.plausibility));
+  JsonValue& contradictions = doc.set("contradictions", JsonValue::array());
+  Targets given(r.measurements.size());
+  for (std::size_t i = 0; i < r.measurements.size(); ++i)
+    if (!r.measurements[i].inferred) given[i] = r.measurements[i].target;
+  for (const TargetContradiction& c : findTargetContradictions(model, given))
+    contradictions.push(c.describe(model, given));
   return doc;
 }
 
@@ -194,6 +203,19 @@ private:
   int mismatches_ = 0;
 };
 
+// Warns on stderr about targets that cannot be one person's (core/model/TargetContradictions);
+// the prediction goes on, and the report lists them. Returns how many pairs contradict.
+std::size_t warnAboutContradictions(const Model& model, const Targets& targets,
+                                    const std::string& source) {
+  const std::vector<TargetContradiction> found = findTargetContradictions(model, targets);
+  if (!found.empty())
+    std::fprintf(stderr,
+                 "mensura-cli predict: warning: %s: the targets contradict each other (%zu "
+                 "pair(s)), e.g. %s; the body cannot meet them all\n",
+                 source.c_str(), found.size(), found.front().describe(model, targets).c_str());
+  return found.size();
+}
+
 BodyAxes axesOf(const Model& model) {
   return {model.measurementSet.up, model.measurementSet.front};
 }
@@ -237,13 +259,20 @@ int predictAll(const CommandLine& cl, ModelChoice& models, const PredictionParam
   // Read every row first, so a bad cell stops the run before any work.
   std::vector<std::shared_ptr<const Model>> rowModels;
   std::vector<Targets> targets;
+  std::size_t contradicting = 0;
   for (std::size_t row = 0; row < rows; ++row) {
     rowModels.push_back(models.modelFor(models.bodySexOf(table, row)));
     const Model& model = *rowModels.back();
     if (row == 0) requireMeasurementColumns(table, model.measurementSet);
     targets.push_back(
         targetsFromCsvRow(table, row, model.measurementSet, &model.measurementStatistics));
+    if (findTargetContradictions(model, targets.back()).size() > 0 && contradicting++ == 0)
+      warnAboutContradictions(model, targets.back(),
+                              table.source() + " row " + std::to_string(row + 1));
   }
+  if (contradicting > 1)
+    std::fprintf(stderr, "mensura-cli predict: warning: %s: %zu rows have contradicting targets\n",
+                 table.source().c_str(), contradicting);
   const std::vector<std::string> files = bodyFileNames(table, format);
   const fs::path dir = cl.required("out-dir");
   std::error_code error;
@@ -366,6 +395,7 @@ int runPredict(int argc, char** argv) {
   }
   if (std::none_of(targets.begin(), targets.end(), [](const auto& t) { return t.has_value(); }))
     std::fprintf(stderr, "mensura-cli predict: no measurement given; predicting the mean body\n");
+  warnAboutContradictions(*model, targets, source);
 
   const PredictionResult r =
       Predictor(model, false).predict(targets, p); // stage 2 factorises on first use

@@ -231,6 +231,25 @@ private slots:
     QVERIFY(report.root().get("stages").get("stage2").get("lambda").asNumber() >= 0.1);
   }
 
+  // Targets no training body could have together predict, with a warning and the report's list.
+  void contradictoryTargetsAreWarnedAbout() {
+    // Every cylinder's mid height is half its stature.
+    writeText(file("odd.json"), R"({"units":"mm","values":{"stature":1200,"mid_height":1000}})");
+    const Run run = cli({"predict", "--model", model_, "--measurements", file("odd.json"), "--out",
+                         file("odd.ply"), "--report", file("odd-report.json"), "--quiet"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QVERIFY2(run.err.contains("the targets contradict each other") &&
+                 run.err.contains("stature 1200.0 mm is 1.20 times mid_height 1000.0 mm"),
+             qPrintable(run.err));
+    const JsonDocument report = readJsonFile(file("odd-report.json").toStdString());
+    QCOMPARE(report.root().get("contradictions").size(), std::size_t{1});
+    // One person's targets: no warning.
+    writeText(file("fine.json"), R"({"units":"mm","values":{"stature":1200,"mid_height":600}})");
+    const Run fine = cli({"predict", "--model", model_, "--measurements", file("fine.json"),
+                          "--out", file("fine.ply"), "--quiet"});
+    QVERIFY2(fine.exitCode == 0 && fine.err.isEmpty(), qPrintable(fine.err));
+  }
+
   void badTolerancesAreUsageErrors() {
     writeText(file("c3.json"), R"({"units":"mm","values":{"stature":1200}})");
     const QStringList base{"predict", "--model", model_, "--measurements", file("c3.json"),
