@@ -60,7 +60,13 @@ bool DesignFiles::openDesign(const QString& file) {
   }
   QStringList unknown;
   if (!tryReport(tr("Could not open the design"), [&] {
-        unknown = session_.applyDesign(readDesignFile(file.toStdString()));
+        const Design design = readDesignFile(file.toStdString());
+        // A target the session would refuse is the file's error, said before anything changes.
+        for (const auto& [name, mm] : design.targets)
+          if (const int i = session_.model().measurementSet.indexOf(name); i >= 0)
+            if (const QString why = session_.targetProblem(i, mm); !why.isEmpty())
+              throw InputError(file.toStdString(), "\"" + name + "\": " + why.toStdString());
+        unknown = session_.applyDesign(design);
       }))
     return false;
   setDesignFile(file);

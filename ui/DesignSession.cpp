@@ -1,6 +1,7 @@
 #include "ui/DesignSession.h"
 
 #include "core/io/MeasurementTargetsFile.h"
+#include "core/model/TargetRange.h"
 #include "ui/DisplayValue.h"
 
 #include <QUndoCommand>
@@ -159,8 +160,16 @@ void DesignSession::setModel(LoadedModel model) {
   requestPrediction();
 }
 
+QString DesignSession::targetProblem(int i, double mm) const {
+  const std::string why = targetRangeProblem(mm, i, &model_.model->measurementStatistics);
+  const MeasurementDefinition& d = definition(i);
+  return why.empty() ? QString()
+                     : QString::fromStdString((d.label.empty() ? d.name : d.label) + " " + why);
+}
+
 void DesignSession::setTarget(int i, std::optional<double> mm, int mergeKey) {
   if (i < 0 || i >= count()) return;
+  if (mm && !targetProblem(i, *mm).isEmpty()) return; // a typo or another unit, not a body
   std::vector<SetTargetCommand::Change> changes{{i, targets_[std::size_t(i)], mm}};
   if (const int other = symmetric_ ? otherSide(i) : -1; other >= 0)
     changes.push_back({other, targets_[std::size_t(other)], mm});
@@ -171,6 +180,7 @@ void DesignSession::setTarget(int i, std::optional<double> mm, int mergeKey) {
 
 void DesignSession::setTargetUnlinked(int i, std::optional<double> mm) {
   if (targets_[std::size_t(i)] == mm) return;
+  if (mm && !targetProblem(i, *mm).isEmpty()) return;
   undo_.push(new SetTargetCommand(*this, {{i, targets_[std::size_t(i)], mm}}, 0));
 }
 

@@ -64,7 +64,13 @@ public:
   // one drag, so that a drag undoes as one edit. With the symmetry link on, a left or right
   // measurement sets its other side too, in the same step.
   const Targets& targets() const { return targets_; }
+  // Sets (or with nullopt unsets) the target of measurement i, and of its other side when left
+  // and right are linked. A value outside the accepted range (core/model/TargetRange) is not
+  // set; targetProblem says why.
   void setTarget(int i, std::optional<double> mm, int mergeKey = 0);
+  // Why mm is refused as the target of measurement i ("Stature 50000 mm is absurd for this
+  // model (...)"), or empty when it is accepted.
+  QString targetProblem(int i, double mm) const;
   void resetAll(); // unpins every measurement
   const PredictionParameters& parameters() const { return parameters_; }
   void setParameters(const PredictionParameters& parameters);

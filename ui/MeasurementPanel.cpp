@@ -15,6 +15,7 @@
 #include <QSlider>
 #include <QStyle>
 #include <QToolButton>
+#include <QToolTip>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -151,6 +152,13 @@ void MeasurementRow::onSpin(double value) {
   if (const auto& t = session_.targets()[std::size_t(index_)];
       t && std::abs(*t * scale.perStored - value) < 0.5 * std::pow(10.0, -spin_->decimals()))
     return;
+  if (const QString why = session_.targetProblem(index_, stored); !why.isEmpty()) {
+    // Refused, as the CLI and design files refuse it: say why where it was typed, and show the
+    // value that holds.
+    QToolTip::showText(spin_->mapToGlobal(QPoint(0, spin_->height())), why, spin_);
+    refresh();
+    return;
+  }
   session_.setTarget(index_, stored);
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/common/InputError.h"
 #include "core/io/TextScanner.h"
+#include "core/model/TargetRange.h"
 #include "core/population/BodyMeasurements.h"
 
 #include <algorithm>
@@ -18,27 +19,6 @@ std::string validNames(const MeasurementSet& set) {
   for (const MeasurementDefinition& m : set.measurements)
     names += (names.empty() ? "" : ", ") + m.name;
   return names;
-}
-
-std::string millimetres(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v << " mm";
-  return out.str();
-}
-
-// Why a value in mm cannot be a target of measurement i, or "" when it can.
-std::string implausibility(double mm, int i, const MeasurementStatistics* statistics) {
-  if (!(mm > 0.0)) return "must be positive";
-  if (mm > maxBodyMeasurementMm)
-    return "is absurd for a body measurement (" + millimetres(mm) + ", more than 3 m)";
-  if (statistics) {
-    const double lo = 0.5 * statistics->min(i), hi = 2.0 * statistics->max(i);
-    if (mm < lo || mm > hi)
-      return "is absurd for this model (" + millimetres(mm) + "; its training subjects range " +
-             millimetres(statistics->min(i)) + " to " + millimetres(statistics->max(i)) + ")";
-  }
-  return "";
 }
 
 } // namespace
@@ -71,7 +51,7 @@ Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& s
       node.fail("must be a number (in " + units + "), not " + toString(node.type()));
     const double mm = node.asNumber() * toMm;
     for (const int i : indices) {
-      if (const std::string why = implausibility(mm, i, statistics); !why.empty()) node.fail(why);
+      if (const std::string why = targetRangeProblem(mm, i, statistics); !why.empty()) node.fail(why);
       const auto at = std::size_t(i);
       if (!givenAs[at].empty())
         node.fail("sets " + set.measurements[at].name + ", which \"" + givenAs[at] +
@@ -182,7 +162,7 @@ Targets targetsFromCsvRow(const CsvTable& table, std::size_t row, const Measurem
     const std::string& cell = table.cell(row, *c);
     if (cell.find_first_not_of(" \t") == std::string::npos) continue; // blank: not measured
     const double mm = table.number(row, *c);
-    if (const std::string why = implausibility(mm, int(i), statistics); !why.empty())
+    if (const std::string why = targetRangeProblem(mm, int(i), statistics); !why.empty())
       throw InputError(table.source(),
                        "column \"" + column + "\" (" + set.measurements[i].name + ") " + why,
                        table.line(row));

@@ -20,6 +20,7 @@
 #include "core/io/Json.h"
 #include "core/measure/MeasurementDefinition.h"
 #include "core/model/Model.h"
+#include "core/model/TargetRange.h"
 
 #include <filesystem>
 
@@ -29,11 +30,8 @@ namespace mensura {
 // those the ISO term or alias names (core/population/BodyMeasurements.h). Empty: none.
 std::vector<int> measurementsNamed(const std::string& name, const MeasurementSet& set);
 
-// The largest value accepted for any body measurement, in mm.
-inline constexpr double maxBodyMeasurementMm = 3000.0;
-
-// statistics: in, optional: values below half the training minimum or above twice the training
-// maximum are refused as absurd.
+// statistics: in, optional: values outside acceptedTargetRange (core/model/TargetRange) are
+// refused as absurd.
 Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& set,
                                 const MeasurementStatistics* statistics = nullptr);
 Targets readMeasurementTargetsFile(const std::filesystem::path& file, const MeasurementSet& set,

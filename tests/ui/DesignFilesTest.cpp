@@ -107,6 +107,22 @@ private slots:
                          [](const auto& t) { return t.has_value(); })); // nothing half-imported
   }
 
+  // A design with a 50 m stature is the file's error, named, and changes nothing.
+  void aDesignWithAnAbsurdTargetIsRefused() {
+    const QString path = dir_.filePath("needle.json");
+    writeText(path, "{\"format\": \"mensura-design\", \"version\": 1, \"targets\": "
+                    "{\"stature\": 50000, \"waist_circumference\": 800}}");
+    QSignalSpy failed(files_.get(), &DesignFiles::failed);
+    QVERIFY(!files_->openDesign(path));
+    QCOMPARE(failed.count(), 1);
+    const QString message = failed.at(0).at(1).toString();
+    QVERIFY2(message.contains("needle.json") && message.contains("\"stature\"") &&
+                 message.contains("absurd"),
+             qPrintable(message));
+    QVERIFY(std::none_of(session_->targets().begin(), session_->targets().end(),
+                         [](const auto& t) { return t.has_value(); }));
+  }
+
   void aRowThatIsNotThereOrMatchesNothingIsAnError() {
     const QString path = dir_.filePath("other.csv");
     writeText(path, "subjectid,shoesize\n1,42\n");

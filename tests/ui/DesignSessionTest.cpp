@@ -2,6 +2,8 @@
 // one step, designs applied by name, and predictions that meet the targets.
 #include "ui/DesignSession.h"
 
+#include "core/model/TargetRange.h"
+
 #include "LoadedTestModel.h"
 
 #include <QSignalSpy>
@@ -114,6 +116,24 @@ private slots:
     const double sd = std::sqrt(session_->model().measurementStatistics.covariance(waist_, waist_));
     QVERIFY(std::abs(r.high - r.low - 8 * sd) < 1e-6);
     QVERIFY(r.contains(r.mean) && !r.contains(r.mean + 5 * sd));
+  }
+
+  // A 50 m stature or a 1 mm waist is a typo or another unit: refused, as the CLI refuses it,
+  // with the reason; the range is core/model/TargetRange's.
+  void absurdTargetsAreRefused() {
+    const TargetRange range =
+        acceptedTargetRange(session_->model().measurementStatistics, stature_);
+    for (const double absurd : {50000.0, 1.0, range.high * 1.01, range.low * 0.99}) {
+      QVERIFY2(session_->targetProblem(stature_, absurd).contains("absurd"),
+               qPrintable(session_->targetProblem(stature_, absurd)));
+      session_->setTarget(stature_, absurd);
+      QVERIFY(!session_->targets()[std::size_t(stature_)]);
+    }
+    QCOMPARE(session_->undoStack()->count(), 0);
+    const double fine = session_->range(stature_).high; // the slider's end: accepted
+    QVERIFY(session_->targetProblem(stature_, fine).isEmpty());
+    session_->setTarget(stature_, fine);
+    QCOMPARE(session_->targets()[std::size_t(stature_)], std::optional<double>(fine));
   }
 
   void undoAndRedoRestoreTargets() {

@@ -1,0 +1,29 @@
+#pragma once
+// The one range of a measurement target that Mensura accepts, for the CLI, targets and design
+// files and the designer's boxes alike: positive, from half the smallest to twice the largest
+// value of the model's training bodies, and never above 3 m. Beyond it a value is a typo or
+// another unit, not a body (a 50 m stature, a 10 cm waist). Within it but beyond the sliders'
+// 4 SD the designer warns; nothing refuses a real person.
+
+#include "core/model/Model.h"
+
+#include <string>
+
+namespace mensura {
+
+// The largest value accepted for any body measurement, in mm.
+inline constexpr double maxBodyMeasurementMm = 3000.0;
+
+struct TargetRange {
+  double low = 0.0, high = maxBodyMeasurementMm; // mm
+};
+
+// statistics: in, the model's; measurement: in, its index.
+TargetRange acceptedTargetRange(const MeasurementStatistics& statistics, int measurement);
+
+// Why `mm` is refused as a target of `measurement` ("must be positive", "is absurd for this
+// model (...)"), or "" when it is accepted. statistics: in, optional; without it only the
+// positive and 3 m limits apply.
+std::string targetRangeProblem(double mm, int measurement, const MeasurementStatistics* statistics);
+
+} // namespace mensura
