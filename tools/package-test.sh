@@ -113,8 +113,10 @@ echo "== package: MIME types and bash completion as installed"
 printf '{"format": "mensura-design", "version": 1, "targets": {}}\n' >check.mensura-design.json
 printf 'MENSMDL\032' >check.mensura-model
 for f in check.mensura-design.json check.mensura-model; do
-  want=application/x-mensura-${f##*.}
-  [ "$want" = application/x-mensura-json ] && want=application/x-mensura-design
+  case $f in
+    *.mensura-design.json) want=application/x-mensura-design ;;
+    *.mensura-model) want=application/x-mensura-model ;;
+  esac
   got=$(XDG_DATA_DIRS=/usr/share gio info -a standard::content-type "$f" 2>/dev/null |
         sed -n 's/.*standard::content-type: //p')
   [ "$got" = "$want" ] && echo "$f: $got" || fail "$f is $got, not $want, after installation"
