@@ -206,9 +206,10 @@ struct Predictor::Impl {
   // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
   // When its result fails a plausibility check that its start passes (a fin pulled out to
   // stretch a hull), it runs again with a stronger smoothness weight (stage2LambdaSchedule),
-  // and is rejected if every weight breaks the body.
-  State vertexStage(const Call& call, const State& start, const Plausibility& startPlausibility,
-                    StageReport& report) const;
+  // and is rejected if every weight breaks the body. judged: out, the plausibility of the
+  // returned shape when the guard assessed it (most calls judge one body: the result).
+  State vertexStage(const Call& call, const State& start, StageReport& report,
+                    std::optional<Plausibility>& judged) const;
   State vertexStageWith(const Call& call, const State& start, double lambda,
                         StageReport& report) const;
 };
@@ -285,8 +286,9 @@ Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const 
 }
 
 Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const State& start,
-                                                    const Plausibility& startPlausibility,
-                                                    StageReport& report) const {
+                                                    StageReport& report,
+                                                    std::optional<Plausibility>& judged) const {
+  std::optional<Plausibility> startPlausibility; // judged only once a result fails a check
   std::string broke;
   for (const double lambda : stage2LambdaSchedule(call.parameters.lambda)) {
     StageReport attempt;
@@ -295,10 +297,19 @@ Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const Stat
     attempt.iterations += report.iterations; // the work of every attempt counts
     attempt.retriedBecause = report.retriedBecause;
     report = attempt;
-    if (attempt.rejected || !judge || !call.parameters.stage2Guard)
+    if (attempt.rejected || !judge || !call.parameters.stage2Guard) {
+      judged = attempt.rejected ? startPlausibility : std::nullopt; // the start was kept
       return result; // kept the start, nothing to judge by, or not asked to
-    const std::vector<std::string> failures = newFailures(assess(result), startPlausibility);
-    if (failures.empty()) return result;
+    }
+    Plausibility plausibility = assess(result);
+    if (!plausibility.plausible() && !startPlausibility) startPlausibility = assess(start);
+    const std::vector<std::string> failures =
+        plausibility.plausible() ? std::vector<std::string>{}
+                                 : newFailures(plausibility, *startPlausibility);
+    if (failures.empty()) {
+      judged = std::move(plausibility);
+      return result;
+    }
     broke = joined(failures);
     char weight[32];
     std::snprintf(weight, sizeof weight, "lambda %g: ", lambda);
@@ -306,6 +317,7 @@ Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const Stat
   }
   report.rejected = true;
   report.rejectedBecause = "every smoothness weight made the body implausible: " + broke;
+  judged = startPlausibility;
   return start;
 }
 
@@ -403,9 +415,10 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   }
   result.stage1Vertices = *state.shape;
 
+  std::optional<Plausibility> judged; // the final shape's, if stage 2 judged it already
   if (parameters.method == Method::Full && call.fitting()) {
     const StageClock stage2;
-    state = vertexStage(call, state, assess(state), result.stage2);
+    state = vertexStage(call, state, result.stage2, judged);
     stage2.stop(result.stage2);
     result.stage2.misfit = state.measured.misfit;
     record(state, &MeasurementOutcome::achieved);
@@ -413,7 +426,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
                 result.stage2.finalEnergy, state.shape, true);
   }
   result.vertices = *state.shape;
-  result.plausibility = assess(state);
+  result.plausibility = judged ? std::move(*judged) : assess(state);
   result.linearisations = std::move(state.measured.linearisations);
   // Shapes of the shape space are their own projection (up to the basis' float rounding).
   result.mahalanobis = parameters.method == Method::Full && call.fitting()
