@@ -43,10 +43,15 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
     return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
   };
   const auto corner = [&](int t, int k) { return Vec3(v.row(f(t, k)).transpose()); };
+  // Each triangle's bounding box: a pair whose boxes are apart cannot cross (most pairs of a
+  // cell), which spares the six segment tests.
+  std::vector<Vec3> boxLo(std::size_t(f.rows())), boxHi(std::size_t(f.rows()));
   std::unordered_map<std::int64_t, std::vector<int>> grid;
   for (int t = 0; t < f.rows(); ++t) {
-    const Vec3 lo = corner(t, 0).cwiseMin(corner(t, 1)).cwiseMin(corner(t, 2)) / cell;
-    const Vec3 hi = corner(t, 0).cwiseMax(corner(t, 1)).cwiseMax(corner(t, 2)) / cell;
+    boxLo[std::size_t(t)] = corner(t, 0).cwiseMin(corner(t, 1)).cwiseMin(corner(t, 2));
+    boxHi[std::size_t(t)] = corner(t, 0).cwiseMax(corner(t, 1)).cwiseMax(corner(t, 2));
+    const Vec3 lo = boxLo[std::size_t(t)] / cell;
+    const Vec3 hi = boxHi[std::size_t(t)] / cell;
     for (auto i = std::int64_t(std::floor(lo.x())); i <= std::int64_t(std::floor(hi.x())); ++i)
       for (auto j = std::int64_t(std::floor(lo.y())); j <= std::int64_t(std::floor(hi.y())); ++j)
         for (auto k = std::int64_t(std::floor(lo.z())); k <= std::int64_t(std::floor(hi.z())); ++k)
@@ -62,6 +67,10 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
     for (std::size_t x = 0; x < cellFaces.size(); ++x)
       for (std::size_t y = x + 1; y < cellFaces.size(); ++y) {
         const int s = std::min(cellFaces[x], cellFaces[y]), t = std::max(cellFaces[x], cellFaces[y]);
+        const auto ss = std::size_t(s), ts = std::size_t(t);
+        if ((boxLo[ss].array() > boxHi[ts].array()).any() ||
+            (boxLo[ts].array() > boxHi[ss].array()).any())
+          continue;
         bool shares = false;
         for (int a = 0; a < 3; ++a)
           for (int b = 0; b < 3; ++b) shares = shares || f(s, a) == f(t, b);
