@@ -6,7 +6,6 @@ tests/data/hostile/MakeFixtures.cmake instead.
 
 Usage: tools/hostile-corpus.py [tests/data/hostile]
 """
-import gzip
 import os
 import struct
 import sys
@@ -98,6 +97,5 @@ write("csv/no-header.csv", "1,1755\n2,1650\n")
 write("csv/other-population.csv", "id,height_cm,weight_kg\n1,175.5,70\n")
 write("csv/colliding-ids.csv", header + "".join(f"{i},{s}\n" for i, s in rows))
 
-# MakeHuman targets: an offset that overflows a float, and a gzip bomb (20 MB of spaces).
-write("makehuman/offset-1e300.target", "# a hostile target\n0 1e300 0 0\n")
-write("makehuman/bomb.target.gz", gzip.compress(b" " * 20_000_000, 9, mtime=0))
+# The hostile MakeHuman targets (an offset that overflows a float, a gzip bomb) are made by
+# tests/app/HostileFixtures.cmake at test time, beside the shared MakeHuman data they shadow.

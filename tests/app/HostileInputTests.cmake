@@ -137,7 +137,7 @@ mensura_cli_test(designer-set-and-model WILL_FAIL EXIT 2 PROGRAM mensura
   REGEXP "mensura: give either --set DIR or --model FILE, not both")
 mensura_cli_test(makehuman-gzip-bomb WILL_FAIL TIMEOUT 30 REQUIRES ${makehuman}
   ARGS import-makehuman --data ${W}/makehuman-bomb --out ${W}/mh-bomb --subjects 1 --no-detail
-  REGEXP "\\.target: too large: decompresses to more than [0-9]+ bytes from 19466 ")
+  REGEXP "\\.target: too large: decompresses to more than [0-9]+ bytes from [0-9]+ ")
 
 # ---- Unclear messages --------------------------------------------------------------------------
 mensura_cli_test(ply-vertex-count-low-ascii WILL_FAIL
