@@ -204,16 +204,14 @@ private:
 };
 
 // Warns on stderr about targets that cannot be one person's (core/model/TargetContradictions);
-// the prediction goes on, and the report lists them. Returns how many pairs contradict.
-std::size_t warnAboutContradictions(const Model& model, const Targets& targets,
-                                    const std::string& source) {
-  const std::vector<TargetContradiction> found = findTargetContradictions(model, targets);
-  if (!found.empty())
-    std::fprintf(stderr,
-                 "mensura-cli predict: warning: %s: the targets contradict each other (%zu "
-                 "pair(s)), e.g. %s; the body cannot meet them all\n",
-                 source.c_str(), found.size(), found.front().describe(model, targets).c_str());
-  return found.size();
+// the prediction goes on, and the report lists them. found: in, not empty.
+void warnAboutContradictions(const Model& model, const Targets& targets,
+                             const std::vector<TargetContradiction>& found,
+                             const std::string& source) {
+  std::fprintf(stderr,
+               "mensura-cli predict: warning: %s: the targets contradict each other (%zu "
+               "pair(s)), e.g. %s; the body cannot meet them all\n",
+               source.c_str(), found.size(), found.front().describe(model, targets).c_str());
 }
 
 BodyAxes axesOf(const Model& model) {
@@ -266,8 +264,9 @@ int predictAll(const CommandLine& cl, ModelChoice& models, const PredictionParam
     if (row == 0) requireMeasurementColumns(table, model.measurementSet);
     targets.push_back(
         targetsFromCsvRow(table, row, model.measurementSet, &model.measurementStatistics));
-    if (findTargetContradictions(model, targets.back()).size() > 0 && contradicting++ == 0)
-      warnAboutContradictions(model, targets.back(),
+    const std::vector<TargetContradiction> found = findTargetContradictions(model, targets.back());
+    if (!found.empty() && contradicting++ == 0)
+      warnAboutContradictions(model, targets.back(), found,
                               table.source() + " row " + std::to_string(row + 1));
   }
   if (contradicting > 1)
@@ -395,7 +394,8 @@ int runPredict(int argc, char** argv) {
   }
   if (std::none_of(targets.begin(), targets.end(), [](const auto& t) { return t.has_value(); }))
     std::fprintf(stderr, "mensura-cli predict: no measurement given; predicting the mean body\n");
-  warnAboutContradictions(*model, targets, source);
+  if (const auto found = findTargetContradictions(*model, targets); !found.empty())
+    warnAboutContradictions(*model, targets, found, source);
 
   const PredictionResult r =
       Predictor(model, false).predict(targets, p); // stage 2 factorises on first use

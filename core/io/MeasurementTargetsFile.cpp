@@ -72,11 +72,9 @@ std::string sexOfTargets(const JsonDocument& doc) {
 std::string sexOfCsvRow(const CsvTable& table, std::size_t row) {
   const auto column = table.findColumn("gender");
   if (!column) return "";
-  std::string cell = table.cell(row, *column);
+  std::string cell(text::trim(table.cell(row, *column)));
   for (char& c : cell)
     c = char(std::tolower(static_cast<unsigned char>(c)));
-  cell.erase(0, cell.find_first_not_of(" \t"));
-  cell.erase(cell.find_last_not_of(" \t") + 1);
   if (cell.empty()) return "";
   if (cell == "female" || cell == "f" || cell == "woman") return "female";
   if (cell == "male" || cell == "m" || cell == "man") return "male";
