@@ -19,6 +19,13 @@ Eigen::Matrix3d mirrorAxes(const Eigen::Matrix3d& a) {
   m.row(0) = -m.row(0);
   return m;
 }
+// The rotation mirrored in x, M R M with M = diag(-1, 1, 1): the right limb's of a left one's.
+Eigen::Matrix3d mirrorRotation(const Eigen::Matrix3d& r) {
+  Eigen::Matrix3d m = r;
+  m.row(0) = -m.row(0);
+  m.col(0) = -m.col(0);
+  return m;
+}
 
 // Torso stations (template heights from landmarks, see Geometry).
 enum TorsoStation { TCrotch, TButtock, THip, TWaist, TNatural, TUnderbust, TChest, TAxilla,
@@ -91,6 +98,10 @@ struct BodyFitter::Parameters {
   double crotch, buttock, waist, chest, acromion, cervicale, stature;
   double hipY, kneeY, ankleY;
   double shoulderDx = 0, upperArm, forearm;
+  // The elbow's extension in degrees (negative: flexed forwards), about its hinge. It sets the
+  // sleeve outseam (acromion - stylion, straight) against the two arm lengths, whose sum
+  // exceeds it by 10 +- 8.5 mm in ANSUR II; the pose is otherwise the same for every body.
+  double elbowExtension = 0;
   double armAbduction = kArmAbductionDegrees, legSpread = kLegSpreadMm; // the pose (BodyFitter.h)
   // Torso sections at the buttock, waist and chest: size and breadth / depth, relative to the
   // template.
@@ -340,7 +351,15 @@ SubjectPose BodyFitter::pose(const Parameters& p) const {
     // Arm: the shoulder joint follows the acromion; segments turn out by the abduction.
     const Vec3 shoulder = M(k.shoulder) + Vec3(sigma * p.shoulderDx, p.acromion - g.acromion, 0);
     const Vec3 elbow = shoulder + p.upperArm * (abduct * M(k.elbow - k.shoulder).normalized());
-    const Vec3 wrist = elbow + p.forearm * (abduct * M(k.wrist - k.elbow).normalized());
+    // The forearm: the fixed carrying angle, then the elbow's extension about its hinge (the
+    // upper arm's x axis), built for the left arm and mirrored for the right.
+    const Eigen::Matrix3d abductLeft =
+        Eigen::AngleAxisd(p.armAbduction * pi / 180.0, Vec3::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d forearmLeft =
+        Eigen::AngleAxisd(p.elbowExtension * pi / 180.0, abductLeft * Vec3::UnitX()).toRotationMatrix() *
+        Eigen::AngleAxisd(kCarryingAngleDegrees * pi / 180.0, Vec3::UnitZ()).toRotationMatrix() * abductLeft;
+    const Eigen::Matrix3d carry = sigma > 0 ? forearmLeft : mirrorRotation(forearmLeft);
+    const Vec3 wrist = elbow + p.forearm * (carry * M(k.wrist - k.elbow).normalized());
     const auto limb = [&](Segment s, const Vec3& origin, const Eigen::Matrix3d& rot, double len0,
                           double len, double before) {
       SegmentPose& sp = set(side(s));
@@ -365,7 +384,7 @@ SubjectPose BodyFitter::pose(const Parameters& p) const {
                     station(lowerK, out(220, lowerK)), station(elbowK, out(g.upperArm, elbowK))};
     }
     {
-      SegmentPose* sp = limb(Segment::ForearmLeft, elbow, abduct, g.forearm, p.forearm, 60);
+      SegmentPose* sp = limb(Segment::ForearmLeft, elbow, carry, g.forearm, p.forearm, 60);
       const double midK = std::sqrt(p.forearmMax * p.wrist);
       sp->stations = {0.0, g.forearmMaxS, 130.0, g.forearm};
       sp->scales = {station(elbowK, 0), station(p.forearmMax, 0), station(midK, 0),
@@ -374,7 +393,7 @@ SubjectPose BodyFitter::pose(const Parameters& p) const {
     {
       SegmentPose& hp = set(side(Segment::HandLeft));
       hp.frame.origin = wrist;
-      hp.frame.axes = abduct * MA(core(Segment::HandLeft).frame.axes);
+      hp.frame.axes = carry * MA(core(Segment::HandLeft).frame.axes);
       hp.axial = {{0.0, 0.0}, {100.0, 100.0 * p.handLength}};
       hp.stations = {0.0};
       const double thick = std::sqrt(p.handBreadth * p.wrist);
@@ -471,6 +490,26 @@ double BodyFitter::correct(Parameters& p, const BodyTargets& targets, const Vert
     // cannot reach must not grow its section without bound (a short heavy man's neck grew to
     // 15 times the template's, a disc).
     x = ds[i].multiplicative ? std::clamp(x * std::exp(s), 0.1, 2.0) : x + s;
+  }
+  // The elbow by the triangle acromion - radiale - stylion: turned by the change of its angle at
+  // the radiale that makes the third side the sleeve outseam (the hinge is nearly normal to the
+  // triangle). Kept between a bend of 35 degrees and a hyperextension of 12, past which the
+  // outseam shrinks again, about 1 mm short of the arm lengths' sum; a target beyond that is
+  // left unmet and not counted as the worst.
+  if (const auto it = targets.values.find("sleeveoutseam"); it != targets.values.end()) {
+    const double a = measurer_.measure(g.index.at("upper_arm_length_right"), v);
+    const double b = measurer_.measure(g.index.at("lower_arm_length_right"), v);
+    const double c = measurer_.measure(g.index.at("arm_length"), v);
+    const auto angleAtRadiale = [&](double chord) {
+      return std::acos(std::clamp((a * a + b * b - chord * chord) / (2 * a * b), -1.0, 1.0));
+    };
+    const double wanted = p.elbowExtension + (angleAtRadiale(it->second) - angleAtRadiale(c)) * 180.0 / pi;
+    p.elbowExtension = std::clamp(wanted, -35.0, 12.0);
+    const double error = std::abs(it->second - c) / it->second;
+    if (p.elbowExtension == wanted && error > worst) {
+      worst = error;
+      worstName = "arm_length";
+    }
   }
   // The torso's height anchors in the order pose() keeps them, so that a height the body
   // cannot reach leaves its anchor at the limit instead of running off (the buttock height's

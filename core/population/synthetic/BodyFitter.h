@@ -40,7 +40,11 @@ struct FitReport {
 // vertical, forearms 36), clear of the trunk down to a +3 SD short heavy man's; the knees
 // kLegSpreadMm further apart than the template's and the ankles 1.3 times that, so that a
 // +3 SD thigh clears the other.
+// The forearms are turned out a further kCarryingAngleDegrees at the elbow (the carrying
+// angle), and each elbow is bent or straightened as far as its sleeve outseam asks
+// (BodyFitter::Parameters::elbowExtension).
 inline constexpr double kArmAbductionDegrees = 25.0;
+inline constexpr double kCarryingAngleDegrees = 10.0;
 inline constexpr double kLegSpreadMm = 30.0;
 
 class BodyFitter {

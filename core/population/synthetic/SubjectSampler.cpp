@@ -77,7 +77,7 @@ BodyTargets SubjectSampler::targetsFor(Sex sex, const Eigen::VectorXd& scores) {
   double& buttock = t.values.at("buttockheight");
   buttock = std::max(buttock, t.values.at("crotchheight") + 0.015 * t.values.at("stature"));
   for (const char* c : {"chestbreadth", "chestdepth", "waistbreadth", "waistdepth", "hipbreadth",
-                        "buttockdepth", "sleeveoutseam"})
+                        "buttockdepth"})
     t.values.erase(c);
   const auto amount = [](double base, double s) { return std::clamp(base + 0.45 * s, 0.0, 2.0); };
   const bool male = sex == Sex::Male;

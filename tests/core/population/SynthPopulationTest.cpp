@@ -234,7 +234,8 @@ private slots:
                   {"thigh_circumference", "thighcircumference"},
                   {"calf_circumference", "calfcircumference"},
                   {"biceps_circumference", "bicepscircumferenceflexed"},
-                  {"biacromial_breadth", "biacromialbreadth"}};
+                  {"biacromial_breadth", "biacromialbreadth"},
+                  {"arm_length", "sleeveoutseam"}};
     for (const auto& c : checks) {
       const Eigen::VectorXd x = report.measurements.col(set.measurementSet.indexOf(c.measurement));
       QVERIFY2(x.allFinite(), c.measurement);
@@ -251,6 +252,33 @@ private slots:
       QVERIFY2(std::abs(mean / am - 1.0) <= 0.02, qPrintable(line));
       QVERIFY2(std::abs(sd / as - 1.0) <= 0.20, qPrintable(line));
     }
+    // The sleeve outseam is its own measurement, not the sum of the two arm lengths: their
+    // difference (the elbow's bend, BodyFitter) spreads as in ANSUR II, except that no body
+    // can have it above zero (a triangle), where ANSUR has 1 in 8.
+    const auto column = [&](const char* name) {
+      return report.measurements.col(set.measurementSet.indexOf(name));
+    };
+    const Eigen::VectorXd d = column("arm_length") - column("upper_arm_length_right") -
+                              column("lower_arm_length_right");
+    const Eigen::Vector3d a(1, -1, -1);
+    const int ci[] = {ansur.column("sleeveoutseam"), ansur.column("acromionradialelength"),
+                      ansur.column("radialestylionlength")};
+    double ansurMean = 0.0, ansurVariance = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      ansurMean += a[i] * ansur.mean[ci[i]];
+      for (int j = 0; j < 3; ++j)
+        ansurVariance += a[i] * a[j] * ansur.sd[ci[i]] * ansur.sd[ci[j]] * ansur.correlation(ci[i], ci[j]);
+    }
+    const double dMean = d.mean();
+    const double dSd = std::sqrt((d.array() - dMean).square().sum() / double(d.size() - 1));
+    const QString line = QString("sleeve - arm lengths: mean %1 vs ANSUR %2, SD %3 vs %4, max %5")
+                             .arg(dMean, 0, 'f', 1).arg(ansurMean, 0, 'f', 1)
+                             .arg(dSd, 0, 'f', 1).arg(std::sqrt(ansurVariance), 0, 'f', 1)
+                             .arg(d.maxCoeff(), 0, 'f', 1);
+    qInfo().noquote() << line;
+    QVERIFY2(std::abs(dMean - ansurMean) < 3.0, qPrintable(line));
+    QVERIFY2(dSd > 0.6 * std::sqrt(ansurVariance), qPrintable(line));
+    QVERIFY2(d.maxCoeff() < 0.0, qPrintable(line));
   }
 };
 
