@@ -1,5 +1,7 @@
 #include "core/model/FeatureAnalysis.h"
 
+#include "core/model/NegligibleSpread.h"
+
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -36,9 +38,9 @@ FeatureAnalysis fitFeatureAnalysis(const Eigen::MatrixXd& measurements,
   const Eigen::VectorXd s = svd.singularValues();
   const Eigen::MatrixXd q = svd.matrixU().transpose() * z;
   const double sMax = s.size() > 0 ? s(0) : 0.0;
-  Eigen::Index rank = 0;
+  Eigen::Index rank = 0; // the directions that are not negligible
   for (Eigen::Index i = 0; i < s.size(); ++i)
-    if (s(i) > 1e-10 * sMax) ++rank;
+    if (s(i) > kNegligibleSpread * sMax) ++rank;
 
   // GCV of component c's ridge regression: n |z_c - H z_c|^2 / (n - 1 - tr H)^2.
   const auto gcv = [&](Eigen::Index c, double alpha) {

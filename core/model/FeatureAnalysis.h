@@ -11,7 +11,8 @@
 //   GCV_c(alpha) = n |z_c - H z_c|^2 / (n - 1 - tr H)^2
 // (H the hat matrix of the standardised, centred measurements; the intercept costs one degree
 // of freedom) over alpha = 0 and a log grid from 1e-12 to 1e2 times the largest squared
-// singular value. A component the measurements predict well gets (nearly) zero, i.e. ordinary
+// singular value, over the directions whose singular value is at least kNegligibleSpread of
+// the largest (core/model/NegligibleSpread.h). A component the measurements predict well gets (nearly) zero, i.e. ordinary
 // least squares as in the paper; one they do not predict (fine detail, noise) is shrunk
 // towards the mean instead of fitting noise. One shared alpha would let the many unpredictable
 // components drag the well-predicted ones towards the mean as well.

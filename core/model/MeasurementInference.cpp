@@ -1,5 +1,7 @@
 #include "core/model/MeasurementInference.h"
 
+#include "core/model/NegligibleSpread.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <stdexcept>
@@ -52,7 +54,8 @@ InferredMeasurements inferMeasurements(const MeasurementStatistics& statistics,
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(sgg);
   const Eigen::VectorXd lambda = eigen.eigenvalues();
-  const double cutoff = 1e-10 * std::max(lambda.maxCoeff(), 0.0);
+  // Eigenvalues are variances: the negligible spread squared.
+  const double cutoff = kNegligibleSpread * kNegligibleSpread * std::max(lambda.maxCoeff(), 0.0);
   Eigen::VectorXd coords = eigen.eigenvectors().transpose() * deviation;
   for (Eigen::Index i = 0; i < ng; ++i)
     coords(i) = lambda(i) > cutoff ? coords(i) / lambda(i) : 0.0;

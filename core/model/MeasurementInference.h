@@ -2,8 +2,9 @@
 // The training measurements as a Gaussian, and the measurements a designer did not set,
 // inferred from the ones they did: the mean of the training Gaussian conditioned on the given
 // values, mu_u + S_ug S_gg^+ (P_g - mu_g). S_gg^+ is a pseudo-inverse of the correlation
-// matrix with a relative cut-off of 1e-10, so measurements that are exact copies of each other
-// (left and right lengths of a symmetric population) do not make it singular.
+// matrix without its negligible directions (core/model/NegligibleSpread.h), so measurements
+// that are copies of each other (left and right lengths of a symmetric population) neither make
+// it singular nor turn a real person's tenth of a millimetre between them into metres.
 
 #include "core/model/Model.h"
 

@@ -80,6 +80,31 @@ private slots:
       QVERIFY((normalisedWeights(fa, p.row(i).transpose()) - z.row(i).transpose()).norm() < 1e-4);
   }
 
+  void leftAndRightThatDifferByMeshNoiseAreOneMeasurement() {
+    // A symmetric population measured on a mesh that is not quite: right = left + 0.01 mm of
+    // noise. The weights follow left - right in the training bodies (the high components fit
+    // the noise); a person with equal sides, 0.05 mm off the training mean's difference, must
+    // not get those components tens of standard deviations out.
+    std::mt19937 rng(29);
+    const Eigen::Index n = 200, k = 4;
+    Eigen::MatrixXd p(n, 3);
+    p.leftCols(2) = randomMatrix(n, 2, rng, 300.0, 20.0);
+    p.col(2) = p.col(0) + randomMatrix(n, 1, rng, 0.05, 0.01);
+    Eigen::MatrixXd z = p.leftCols(2).rowwise() - p.leftCols(2).colwise().mean();
+    z = (z * randomMatrix(2, k, rng, 0.0, 0.05)).eval();
+    z.col(k - 1) = (p.col(2) - p.col(0)).array() - 0.05; // noise that a component follows
+    z.col(k - 1) /= std::sqrt(z.col(k - 1).squaredNorm() / double(n - 1));
+    const FeatureAnalysis fa = fitFeatureAnalysis(p, z);
+    const Eigen::VectorXd person = normalisedWeights(fa, Eigen::Vector3d(310.0, 300.0, 310.0));
+    QVERIFY2(person.cwiseAbs().maxCoeff() < 3.0, qPrintable(QString::number(person.cwiseAbs().maxCoeff())));
+    // What the measurements do say is still learnt: the weights of the first components.
+    for (Eigen::Index i = 0; i < n; i += 17) {
+      const double error =
+          (normalisedWeights(fa, p.row(i).transpose()).head(k - 1) - z.row(i).head(k - 1).transpose()).norm();
+      QVERIFY2(error < 1e-2, qPrintable(QString::number(error))); // weights of about 1
+    }
+  }
+
   void fewerSubjectsThanMeasurementsNeedARidge() {
     std::mt19937 rng(14);
     const Eigen::MatrixXd p = randomMatrix(6, 20, rng, 400.0, 30.0);

@@ -76,6 +76,20 @@ private slots:
     QVERIFY(std::abs(one.values(1) - 260.0) < 1e-9);
   }
 
+  void copiesThatDifferByMeshNoiseDoNotAmplifyIt() {
+    // Right = left + 0.05 mm +- 0.01 mm of mesh noise, uncorrelated with the rest. A person
+    // given the same value on both sides is 0.05 mm off the training difference: inverting
+    // that 1e-4 mm^2 variance would move stature by metres. It must move as for one side.
+    MeasurementStatistics s;
+    s.mean = Eigen::Vector3d(250.0, 250.05, 1700.0);
+    Eigen::Matrix3d c;
+    c << 100, 100, 300, 100, 100 + 1e-4, 300.01, 300, 300.01, 4900;
+    s.covariance = c;
+    s.min = s.max = s.mean;
+    const InferredMeasurements out = inferMeasurements(s, {260.0, 260.0, std::nullopt});
+    QVERIFY2(std::abs(out.values(2) - 1730.0) < 1.0, qPrintable(QString::number(out.values(2))));
+  }
+
   void refusesAWrongSize() {
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, inferMeasurements(toyGaussian(), {1.0}));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, measurementStatistics(Eigen::MatrixXd(1, 3)));
