@@ -276,7 +276,15 @@ Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const 
     report.finalEnergy = done.energy;
     if (r + 1 < parameters.s) {
       energy = call.relinearise(shapeOf(z));
-      if (!energy) z = before; // a girth left its loop here: keep the last sound weights
+      // A girth left its loop there: go back towards the last sound weights, to the furthest
+      // point where every girth is a loop again, and go on from there (far from the training
+      // bodies, a linearisation's minimum is often past where its hulls hold).
+      for (double t = 0.5; !energy && t > 0.1; t *= 0.5) {
+        const Eigen::VectorXd between = before + t * (z - before);
+        energy = call.relinearise(shapeOf(between));
+        if (energy) z = between;
+      }
+      if (!energy) z = before; // no sound point on the way: keep the last sound weights
     }
   }
   z = clampWeights(z, parameters.l); // the paper's clamp (§4.1); a no-op within the bounds
