@@ -495,6 +495,22 @@ void MainWindow::updateStatus() {
               .arg(QString::fromStdString(
                   contradictions.front().describe(session_.model(), session_.targets()))));
     }
+    // Targets no body can meet together (the sleeve longer than the two arm lengths): what was
+    // fitted instead, so that the misses in the error table have their reason.
+    if (!r.adjustedTargets.empty()) {
+      QStringList moved;
+      for (const TargetAdjustment& a : r.adjustedTargets)
+        moved << tr("%1 fitted to %2 mm, not %3")
+                     .arg(QString::fromStdString(
+                         session_.model().measurementSet.measurements[std::size_t(a.measurement)].label))
+                     .arg(a.fitted, 0, 'f', 1)
+                     .arg(a.given, 0, 'f', 1);
+      shapeNote_->setText(tr("Targets contradict"));
+      shapeNote_->setStyleSheet("color: rgb(200,0,0); font-weight: bold;");
+      shapeNote_->setToolTip(tr("No body can meet these targets together: %1. %2.")
+                                 .arg(QString::fromStdString(r.adjustedTargets.front().reason))
+                                 .arg(moved.join("; ")));
+    }
     if (r.stage2.rejected)
       statusText_->setText(statusText_->text() +
                            tr("; stage 2 not kept: %1")

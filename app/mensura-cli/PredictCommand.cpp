@@ -99,6 +99,14 @@ JsonValue reportOf(const Model& model, const PredictionParameters& p, const Pred
     if (!r.measurements[i].inferred) given[i] = r.measurements[i].target;
   for (const TargetContradiction& c : findTargetContradictions(model, given))
     contradictions.push(c.describe(model, given));
+  JsonValue& adjusted = doc.set("adjustedTargets", JsonValue::array());
+  for (const TargetAdjustment& a : r.adjustedTargets) {
+    JsonValue& e = adjusted.push(JsonValue::object());
+    e.set("name", model.measurementSet.measurements[std::size_t(a.measurement)].name);
+    e.set("given", a.given);
+    e.set("fitted", a.fitted);
+    e.set("reason", a.reason);
+  }
   return doc;
 }
 
@@ -121,6 +129,17 @@ void printSummary(const Model& model, const PredictionParameters& p, const Predi
   for (const auto& [name, stage] : {std::pair{"feature analysis", &r.featureAnalysis},
                                     std::pair{"stage 1", &r.stage1}, std::pair{"stage 2", &r.stage2}})
     if (stage->rejected) std::printf("%s not kept: %s\n", name, stage->rejectedBecause.c_str());
+  // Targets no body meets together, once per reason: what was fitted instead.
+  for (std::size_t i = 0; i < r.adjustedTargets.size(); ++i) {
+    const std::string& reason = r.adjustedTargets[i].reason;
+    if (i > 0 && r.adjustedTargets[i - 1].reason == reason) continue;
+    std::printf("targets contradict: %s; fitted instead:", reason.c_str());
+    for (std::size_t j = i; j < r.adjustedTargets.size() && r.adjustedTargets[j].reason == reason; ++j)
+      std::printf("%s %s %.1f (not %.1f)", j > i ? "," : "",
+                  model.measurementSet.measurements[std::size_t(r.adjustedTargets[j].measurement)].name.c_str(),
+                  r.adjustedTargets[j].fitted, r.adjustedTargets[j].given);
+    std::printf("\n");
+  }
   if (r.stage2.lambda > 0 && !r.stage2.rejected && r.stage2.lambda != p.lambda)
     std::printf("stage 2 kept with lambda %.2f: lambda %.2f made the body implausible\n",
                 r.stage2.lambda, p.lambda);

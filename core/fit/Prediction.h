@@ -5,6 +5,7 @@
 
 #include "core/measure/Linearisation.h"
 #include "core/mesh/TriangleMesh.h"
+#include "core/model/LandmarkTriangles.h"
 #include "core/model/Plausibility.h"
 
 #include <algorithm>
@@ -128,6 +129,10 @@ struct PredictionResult {
   // Every measurement linearised on the final shape (model order): the segments the overlays
   // draw and the values reported, so that nobody measures the result again.
   std::vector<Linearisation> linearisations;
+  // Given targets no body can meet together (a triangle's side longer than the other two),
+  // and what was fitted instead (core/model/LandmarkTriangles). measurements[].target stays
+  // the given value, so their errors show the miss.
+  std::vector<TargetAdjustment> adjustedTargets;
 };
 
 } // namespace mensura

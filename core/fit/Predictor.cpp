@@ -11,6 +11,7 @@
 #include "core/mesh/MeshTopology.h"
 #include "core/model/FeatureAnalysis.h"
 #include "core/model/FeatureAnalysisShape.h"
+#include "core/model/LandmarkTriangles.h"
 #include "core/model/MeasurementInference.h"
 #include "core/model/Plausibility.h"
 #include "core/model/ScaledBasis.h"
@@ -167,12 +168,14 @@ struct Predictor::Impl {
   ScaledBasis scaled; // A diag(sd), row-major: stage 1 gathers its rows, shapeOf multiplies
   FeatureAnalysisShape featureAnalysisShape; // measurements to vertices, composed through scaled
   std::optional<PlausibilityJudge> judge;    // absent for a model without its reference
+  std::vector<LandmarkTriangle> triangles;   // of the straight-line measurements
 
   explicit Impl(std::shared_ptr<const Model> m)
       : model(std::move(m)), measurer(model->faces, model->measurementSet),
         topology(model->faces, model->vertexCount()), smoothness(topology),
         scaled(scaledBasis(model->shapeSpace)), featureAnalysisShape(*model, scaled) {
     if (model->plausibility.vertexBend.size() == model->vertexCount()) judge.emplace(*model, scaled);
+    triangles = landmarkTriangles(*model);
   }
 
   Vertices shapeOf(const Eigen::VectorXd& z) const {
@@ -376,13 +379,16 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
                                 " targets given, the model has " + std::to_string(count) +
                                 " measurements");
   checkParameters(parameters);
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    if (const auto& t = targets[i]; t && (!std::isfinite(*t) || *t <= 0.0))
+      throw std::invalid_argument("predict: the target of '" + m.measurementSet.measurements[i].name +
+                                  "' must be a positive number");
+  PredictionResult result;
+  Targets fitted = targets;
+  result.adjustedTargets = fitTargetsToTriangles(m, triangles, fitted);
   Call call{m, measurer, parameters, progress, cancel, {}, {}, {}};
   for (int i = 0; i < count; ++i)
-    if (const auto& t = targets[std::size_t(i)]) {
-      if (!std::isfinite(*t) || *t <= 0.0)
-        throw std::invalid_argument("predict: the target of '" +
-                                    m.measurementSet.measurements[std::size_t(i)].name +
-                                    "' must be a positive number");
+    if (const auto& t = fitted[std::size_t(i)]) {
       call.given.push_back(i);
       call.givenValues.push_back(*t);
     }
@@ -391,7 +397,6 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   call.criteria.lengthTolerance = parameters.lengthTolerance;
   call.criteria.misfitShare = parameters.misfitShare;
 
-  PredictionResult result;
   result.method = parameters.method;
   result.measurements.resize(std::size_t(count));
 
@@ -433,6 +438,9 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     call.report(Stage::Stage2, parameters.s - 1, result.stage2.iterations,
                 result.stage2.finalEnergy, state.shape, true);
   }
+  // Errors are against what was asked, not against the targets moved to close a triangle.
+  for (const TargetAdjustment& a : result.adjustedTargets)
+    result.measurements[std::size_t(a.measurement)].target = a.given;
   result.vertices = *state.shape;
   result.plausibility = judged ? std::move(*judged) : assess(state);
   result.linearisations = std::move(state.measured.linearisations);
