@@ -7,7 +7,8 @@
 namespace mensura {
 
 MeasurementEnergy::MeasurementEnergy(const std::vector<Linearisation>& linearisations,
-                                     const std::vector<double>& targets, const Vertices& at) {
+                                     const std::vector<double>& targets, const Vertices& at,
+                                     EnergyWeighting weighting) {
   if (linearisations.size() != targets.size())
     throw std::invalid_argument("MeasurementEnergy: one target per linearisation expected");
   targets_ = Eigen::Map<const Eigen::VectorXd>(targets.data(), Eigen::Index(targets.size()));
@@ -30,12 +31,23 @@ MeasurementEnergy::MeasurementEnergy(const std::vector<Linearisation>& linearisa
       total += lin.segmentLength(s, at);
     if (!(total > 0.0)) continue;
     const double ratio = targets[m] / total; // l_t / l_g
+    // PerMeasurement: r_e ~ 2 l_t(e) (|d_e| - l_t(e)) scaled by l_g / (2 l_t(e) sqrt(sum l_g(e)^2)),
+    // so that segments off by one share delta cost (delta l_g)^2 = the error squared in all.
+    double squares = 0.0;
+    for (const Segment& s : lin.segments)
+      squares += std::pow(lin.segmentLength(s, at), 2);
+    const auto scaleFor = [&](double target) {
+      return weighting == EnergyWeighting::PerMeasurement && target > 0.0 && squares > 0.0
+                 ? total / (2.0 * target * std::sqrt(squares))
+                 : 1.0;
+    };
     for (const Segment& s : lin.segments) {
       Term t;
       t.vertex = {compact(s.from.a), compact(s.from.b), compact(s.to.a), compact(s.to.b)};
       t.weight = {-(1.0 - s.from.t), -s.from.t, 1.0 - s.to.t, s.to.t};
       const double target = ratio * lin.segmentLength(s, at);
       t.targetSquared = target * target;
+      t.scale = scaleFor(target);
       if (lin.axis) {
         t.alongAxis = true;
         t.axis = *lin.axis;
@@ -53,6 +65,7 @@ MeasurementEnergy::MeasurementEnergy(const std::vector<Linearisation>& linearisa
         t.axis = *lin.axis;
         t.guard = true;
         t.guardScale = 2.0 * targets[m];
+        t.scale = weighting == EnergyWeighting::PerMeasurement ? 1.0 / (2.0 * targets[m]) : 1.0;
         t.measurement = static_cast<int>(m);
         terms_.push_back(t);
       }
@@ -90,6 +103,8 @@ MeasurementEnergy::Residual residualOf(const MeasurementEnergy::Term& t, const E
     r.value = d.squaredNorm() - t.targetSquared;
     r.dd = 2.0 * d;
   }
+  r.value *= t.scale;
+  r.dd *= t.scale;
   return r;
 }
 } // namespace
@@ -141,7 +156,7 @@ double MeasurementEnergy::negligibleValue(double relativeLengthError) const {
   double e = 0.0;
   for (const Term& t : terms_) {
     if (t.guard) continue;
-    const double r = 2.0 * relativeLengthError * t.targetSquared;
+    const double r = 2.0 * relativeLengthError * t.targetSquared * t.scale;
     e += r * r;
   }
   return e;

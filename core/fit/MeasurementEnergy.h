@@ -22,6 +22,18 @@
 
 namespace mensura {
 
+// How the segments' residuals are weighed.
+enum class EnergyWeighting {
+  // The paper's: each segment's (|d|^2 - l_t(e)^2)^2 as it is, so a measurement counts by the
+  // square of its segments' lengths (stature's one 1.7 m segment outweighs a girth's hundred
+  // 1 cm hull edges by 10^8).
+  Paper,
+  // Each residual scaled by l_g / (2 l_t(e) sqrt(sum over segments of l_g(e)^2)): a measurement
+  // whose segments are all off by the same share then costs its own error squared, in mm^2,
+  // whatever its kind and segment count.
+  PerMeasurement
+};
+
 class MeasurementEnergy {
 public:
   // One segment: d = sum_k weight[k] * P[vertex[k]] (compact indices), d = q_e - p_e.
@@ -38,6 +50,7 @@ public:
     bool guard = false;
     double guardScale = 0.0;
     int measurement = 0; // position in the `linearisations` given to the constructor
+    double scale = 1.0;  // of the residual (EnergyWeighting)
   };
 
   MeasurementEnergy() = default;
@@ -46,7 +59,8 @@ public:
   // at:             in, the mesh the linearisations were taken on
   // A measurement with no segments or zero length contributes nothing.
   MeasurementEnergy(const std::vector<Linearisation>& linearisations,
-                    const std::vector<double>& targets, const Vertices& at);
+                    const std::vector<double>& targets, const Vertices& at,
+                    EnergyWeighting weighting = EnergyWeighting::Paper);
 
   const std::vector<int>& vertices() const { return vertices_; } // ascending mesh indices
   const std::vector<Term>& terms() const { return terms_; }
@@ -75,12 +89,12 @@ public:
                       double share) const;
 
   // The energy at which every segment is off its target length by the relative error
-  // `relativeLengthError` (r_e = 2 eps l_t(e)^2): sum of (2 eps l_t(e)^2)^2. Below it the
+  // `relativeLengthError` (r_e = 2 eps l_t(e)^2 scale): sum of (2 eps l_t(e)^2 scale)^2. Below it the
   // targets are met to that precision and E_m is rounding noise, not information.
   double negligibleValue(double relativeLengthError) const;
 
-  // Per term, for Gauss-Newton: the residual r_e = |d_e|^2 - l_t(e)^2 (or along the axis) and
-  // its gradient with respect to d_e, so that dr_e/dP[vertex[k]] = weight[k] * dr/dd.
+  // Per term, for Gauss-Newton: the residual r_e = scale (|d_e|^2 - l_t(e)^2) (or along the
+  // axis) and its gradient with respect to d_e, so that dr_e/dP[vertex[k]] = weight[k] * dr/dd.
   struct Residual {
     double value = 0.0;
     Eigen::Vector3d dd = Eigen::Vector3d::Zero();

@@ -115,23 +115,24 @@ struct Call {
   }
 
   // E_m of the given targets from linearisations of (at least) the given measurements.
-  MeasurementEnergy energyOf(const std::vector<Linearisation>& all, const Vertices& at) const {
+  MeasurementEnergy energyOf(const std::vector<Linearisation>& all, const Vertices& at,
+                             EnergyWeighting weighting) const {
     std::vector<Linearisation> lins;
     lins.reserve(given.size());
     for (const int i : given)
       lins.push_back(all[std::size_t(i)]);
-    return MeasurementEnergy(lins, givenValues, at);
+    return MeasurementEnergy(lins, givenValues, at, weighting);
   }
 
   // Relinearises the given measurements at `at`; nullopt when one of them has a defect there,
   // so that no stage optimises a value that is not its measurement.
-  std::optional<MeasurementEnergy> relinearise(const Vertices& at) const {
+  std::optional<MeasurementEnergy> relinearise(const Vertices& at, EnergyWeighting weighting) const {
     std::vector<Linearisation> all(std::size_t(given.back()) + 1);
     for (const int i : given) {
       all[std::size_t(i)] = measurer.linearise(i, at);
       if (all[std::size_t(i)].defect != MeasurementDefect::None) return std::nullopt;
     }
-    return energyOf(all, at);
+    return energyOf(all, at, weighting);
   }
 };
 
@@ -205,7 +206,9 @@ struct Predictor::Impl {
   // Feature analysis (paper §3.3): infer the unset measurements, W = B P, clamp at l.
   State featureAnalysis(const Call& call, PredictionResult& result) const;
   // Stage 1 (§4.1): E_m over the normalised weights, relinearised s times, within |z| <= l.
-  State shapeSpaceStage(const Call& call, const State& start, StageReport& report) const;
+  // weighting: in, PerMeasurement (each measurement by its error in mm) or the paper's.
+  State shapeSpaceStage(const Call& call, const State& start, StageReport& report,
+                        EnergyWeighting weighting) const;
   // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
   // When its result fails a plausibility check that its start passes (a fin pulled out to
   // stretch a hull), it runs again with a stronger smoothness weight (stage2LambdaSchedule),
@@ -254,13 +257,15 @@ Predictor::Impl::State Predictor::Impl::featureAnalysis(const Call& call,
 }
 
 Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const State& start,
-                                                        StageReport& report) const {
+                                                        StageReport& report,
+                                                        EnergyWeighting weighting) const {
   const PredictionParameters& parameters = call.parameters;
   const double bound = parameters.stage1WithinBounds ? parameters.l
                                                      : std::numeric_limits<double>::infinity();
   Eigen::VectorXd z = start.z;
   std::shared_ptr<const Vertices> shape = start.shape;
-  std::optional<MeasurementEnergy> energy = call.energyOf(start.measured.linearisations, *shape);
+  std::optional<MeasurementEnergy> energy =
+      call.energyOf(start.measured.linearisations, *shape, weighting);
   for (int r = 0; r < parameters.s && energy; ++r) {
     call.cancel.throwIfCancelled();
     const ShapeSpaceFit stage(model->shapeSpace, scaled, *energy);
@@ -278,13 +283,13 @@ Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const 
     report.iterations += done.iterations;
     report.finalEnergy = done.energy;
     if (r + 1 < parameters.s) {
-      energy = call.relinearise(shapeOf(z));
+      energy = call.relinearise(shapeOf(z), weighting);
       // A girth left its loop there: go back towards the last sound weights, to the furthest
       // point where every girth is a loop again, and go on from there (far from the training
       // bodies, a linearisation's minimum is often past where its hulls hold).
       for (double t = 0.5; !energy && t > 0.1; t *= 0.5) {
         const Eigen::VectorXd between = before + t * (z - before);
-        energy = call.relinearise(shapeOf(between));
+        energy = call.relinearise(shapeOf(between), weighting);
         if (energy) z = between;
       }
       if (!energy) z = before; // no sound point on the way: keep the last sound weights
@@ -339,7 +344,8 @@ Predictor::Impl::State Predictor::Impl::vertexStageWith(const Call& call, const 
       parameters.stage2Solver == Stage2Solver::GaussNewton ? &smoothnessSolver() : nullptr;
   const Vertices& reference = *start.shape;
   Vertices x = reference;
-  std::optional<MeasurementEnergy> energy = call.energyOf(start.measured.linearisations, x);
+  std::optional<MeasurementEnergy> energy =
+      call.energyOf(start.measured.linearisations, x, EnergyWeighting::Paper);
   for (int r = 0; r < parameters.s && energy; ++r) {
     call.cancel.throwIfCancelled();
     const VertexFit stage(topology, smoothness, solver, *energy, reference, lambda);
@@ -359,7 +365,7 @@ Predictor::Impl::State Predictor::Impl::vertexStageWith(const Call& call, const 
     report.iterations += done.iterations;
     report.finalEnergy = done.energy;
     if (r + 1 < parameters.s) {
-      energy = call.relinearise(x);
+      energy = call.relinearise(x, EnergyWeighting::Paper);
       if (!energy) x = before;
     }
   }
@@ -417,9 +423,13 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   record(state, &MeasurementOutcome::afterStage1);
   call.report(Stage::FeatureAnalysis, 0, 0, 0.0, state.shape, true);
 
+  const State featureAnalysisState = state;
   if (parameters.method != Method::FeatureAnalysis && call.fitting()) {
     const StageClock stage1;
-    state = shapeSpaceStage(call, state, result.stage1);
+    // Each measurement by its error in mm (EnergyWeighting::PerMeasurement): with the paper's
+    // weights stature outweighs a girth by 10^8, and from a feature-analysis start whose girths
+    // were 2 mm off stage 1 met the lengths to a micrometre and left the girths 10-40 mm off.
+    state = shapeSpaceStage(call, state, result.stage1, EnergyWeighting::PerMeasurement);
     stage1.stop(result.stage1);
     result.stage1.misfit = state.measured.misfit;
     record(state, &MeasurementOutcome::afterStage1);
@@ -432,6 +442,31 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   if (parameters.method == Method::Full && call.fitting()) {
     const StageClock stage2;
     state = vertexStage(call, state, result.stage2, judged);
+    // Stage 2 meets a girth by moving a band of vertices, a straight length only by moving its
+    // two ends. Where stage 1's balance left lengths a few mm off and every stage-2 weight pulled
+    // a fin, start stage 2 again from the paper's stage 1, which meets lengths first.
+    if (result.stage2.rejected) {
+      StageReport paperStage1, again;
+      std::optional<Plausibility> judgedAgain;
+      const State start =
+          shapeSpaceStage(call, featureAnalysisState, paperStage1, EnergyWeighting::Paper);
+      State other = vertexStage(call, start, again, judgedAgain);
+      if (!again.rejected && other.measured.misfit < state.measured.misfit) {
+        again.iterations += result.stage2.iterations;
+        again.retriedBecause = "from stage 1's shape: " + result.stage2.rejectedBecause +
+                               "; started again from the paper's stage 1" +
+                               (again.retriedBecause.empty() ? "" : "; " + again.retriedBecause);
+        result.stage2 = again;
+        result.stage1.iterations += paperStage1.iterations;
+        result.stage1.misfit = start.measured.misfit;
+        result.stage1.rejected = paperStage1.rejected;
+        result.stage1.rejectedBecause = paperStage1.rejectedBecause;
+        result.stage1Vertices = *start.shape;
+        record(start, &MeasurementOutcome::afterStage1);
+        state = std::move(other);
+        judged = std::move(judgedAgain);
+      }
+    }
     stage2.stop(result.stage2);
     result.stage2.misfit = state.measured.misfit;
     record(state, &MeasurementOutcome::achieved);

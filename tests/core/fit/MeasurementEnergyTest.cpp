@@ -105,6 +105,34 @@ private slots:
              qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
   }
 
+  // Per measurement, every segment off by the same share costs the measurement's own error
+  // squared (mm^2), to first order.
+  void perMeasurementWeightingCostsEachErrorInMillimetres() {
+    Setup s(1.0);
+    for (std::size_t i = 0; i < s.lins.size(); ++i) {
+      if (!s.lins[i].floorGuard.empty() || !(s.lins[i].value > 0.0)) continue; // guards add terms
+      const double error = 1e-4 * s.lins[i].value; // small, so first order holds
+      const MeasurementEnergy e({s.lins[i]}, {s.lins[i].value + error}, s.toy.mesh.vertices,
+                                EnergyWeighting::PerMeasurement);
+      const double expected = error * error;
+      const double value = e.value(e.gather(s.toy.mesh.vertices));
+      QVERIFY2(std::abs(value / expected - 1.0) < 1e-3,
+               qPrintable(QString("measurement %1: %2 against %3").arg(i).arg(value).arg(expected)));
+    }
+    // Its gradient is still the energy's (to the finite differences' 1e-5 here: the terms'
+    // scales differ by 10^4, so the smaller ones' rounding shows).
+    Setup off(1.03);
+    const MeasurementEnergy e(off.lins, off.targets, off.toy.mesh.vertices,
+                              EnergyWeighting::PerMeasurement);
+    Vertices p = e.gather(off.toy.mesh.vertices);
+    Vertices analytic;
+    e.value(p, analytic);
+    const Vertices numeric =
+        test::numericGradient([&](const Vertices& x) { return e.value(x); }, p, 1e-4);
+    QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-4,
+             qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
+  }
+
   void residualsAndTheirGradients() {
     Setup s(0.97);
     const MeasurementEnergy e(s.lins, s.targets, s.toy.mesh.vertices);
