@@ -14,6 +14,7 @@ int runBenchLoad(int argc, char** argv);    // BenchLoad.cpp
 int runBenchMeshIo(int argc, char** argv);  // BenchMeshIo.cpp
 int runBenchPipeline(int argc, char** argv); // BenchPipeline.cpp
 int runBenchMakeHuman(int argc, char** argv); // BenchMakeHuman.cpp
+int runBenchReal(int argc, char** argv);      // BenchReal.cpp
 
 namespace {
 struct Suite {
@@ -30,6 +31,9 @@ constexpr Suite suites[] = {
      runBenchPipeline},
     {"makehuman", "import-makehuman: load, morph and measure N subjects, then write the set",
      runBenchMakeHuman},
+    {"real", "real people (ANSUR II rows) through the built-in model of their sex: errors, "
+             "plausibility, seconds per body; --sweep: each slider alone at its ends",
+     runBenchReal},
 };
 } // namespace
 

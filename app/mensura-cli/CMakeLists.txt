@@ -11,6 +11,7 @@ add_executable(mensura-cli
   BenchMeasure.cpp
   BenchLoad.cpp
   BenchMeshIo.cpp
+  BenchReal.cpp
   TrainCommand.cpp PredictCommand.cpp BenchPipeline.cpp
   EvalCommand.cpp
   SynthCommand.cpp
