@@ -8,6 +8,9 @@
 #include "core/mesh/MeshValidation.h"
 #include "core/mesh/MeshIntersections.h"
 
+#include "core/eval/MeasurementGaussian.h"
+#include "core/io/CsvTable.h"
+#include "core/io/MeasurementTargetsFile.h"
 #include "core/io/TrainingSetFile.h"
 #include "tests/core/population/ExtremeScores.h"
 
@@ -15,7 +18,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 using namespace mensura;
 using namespace mensura::synth;
@@ -279,6 +284,49 @@ private slots:
     QVERIFY2(std::abs(dMean - ansurMean) < 3.0, qPrintable(line));
     QVERIFY2(dSd > 0.6 * std::sqrt(ansurVariance), qPrintable(line));
     QVERIFY2(d.maxCoeff() < 0.0, qPrintable(line));
+
+    // Real people lie where the population does: the Mahalanobis distance of ANSUR II's rows
+    // on the population's Gaussian of their measurements (one per ANSUR column) is distributed
+    // like that of the population's own bodies, median within 1.5 times (issue 13). With the
+    // sleeve outseam left the sum of the arm lengths it was 5.1 times for the men.
+    const std::filesystem::path csv = std::filesystem::path(MENSURA_SHARED_DATA_DIR) / "ansur2" /
+        (Sex(sex) == Sex::Male ? "ANSUR II MALE Public.csv" : "ANSUR II FEMALE Public.csv");
+    if (!std::filesystem::exists(csv)) QSKIP("ANSUR II not found in MENSURA_SHARED_DATA_DIR/ansur2");
+    const CsvTable table = CsvTable::read(csv);
+    std::vector<int> columns;
+    std::vector<std::string> seen;
+    for (int i = 0; i < int(set.measurementSet.measurements.size()); ++i) {
+      const std::string c = ansurColumnOf(set.measurementSet.measurements[std::size_t(i)]);
+      if (c.empty() || std::find(seen.begin(), seen.end(), c) != seen.end()) continue;
+      seen.push_back(c);
+      columns.push_back(i);
+    }
+    const Eigen::Index k = Eigen::Index(columns.size());
+    Eigen::MatrixXd own(report.measurements.rows(), k);
+    for (Eigen::Index j = 0; j < k; ++j) own.col(j) = report.measurements.col(columns[std::size_t(j)]);
+    const Eigen::VectorXd mu = own.colwise().mean();
+    const Eigen::MatrixXd centred = own.rowwise() - mu.transpose();
+    const eval::MeasurementGaussian gaussian(mu, centred.transpose() * centred / double(own.rows() - 1));
+    std::vector<double> ownDistance, realDistance;
+    for (Eigen::Index i = 0; i < own.rows(); ++i) ownDistance.push_back(gaussian.mahalanobis(own.row(i).transpose()));
+    for (std::size_t row = 0; row < table.rowCount(); ++row) {
+      const Targets t = targetsFromCsvRow(table, row, set.measurementSet);
+      Eigen::VectorXd x(k);
+      for (Eigen::Index j = 0; j < k; ++j) x[j] = t[std::size_t(columns[std::size_t(j)])].value();
+      realDistance.push_back(gaussian.mahalanobis(x));
+    }
+    const auto median = [](std::vector<double> v) {
+      std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
+    const double ratio = median(realDistance) / median(ownDistance);
+    const QString coverage = QString("%1 measurements: Mahalanobis median of %2 ANSUR II rows %3, "
+                                     "of the %4 bodies %5, ratio %6")
+                                 .arg(k).arg(realDistance.size()).arg(median(realDistance), 0, 'f', 2)
+                                 .arg(ownDistance.size()).arg(median(ownDistance), 0, 'f', 2)
+                                 .arg(ratio, 0, 'f', 2);
+    qInfo().noquote() << coverage;
+    QVERIFY2(ratio <= 1.5, qPrintable(coverage));
   }
 };
 
