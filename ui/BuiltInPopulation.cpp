@@ -11,11 +11,9 @@ TrainingSet builtInPopulation(synth::SexMix sex, const LoadProgress& progress,
   synth::SyntheticOptions options = builtInPopulationOptions(sex);
   options.progress = progress;
   options.cancel = cancel;
-  return synth::generateSyntheticPopulation(options);
-}
-
-QString builtInPopulationKey(synth::SexMix sex) {
-  return QString::fromStdString(mensura::builtInPopulationKey(sex));
+  TrainingSet set = synth::generateSyntheticPopulation(options);
+  set.name = builtInPopulationName(sex); // as mensura-cli's, which shares the cached model
+  return set;
 }
 
 QString describe(synth::SexMix sex) {

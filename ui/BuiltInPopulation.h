@@ -16,10 +16,6 @@ namespace mensura::ui {
 TrainingSet builtInPopulation(synth::SexMix sex, const LoadProgress& progress,
                               const CancellationToken& cancel);
 
-// Changes whenever the generated population of that sex would (generator parameters), for the
-// model cache.
-QString builtInPopulationKey(synth::SexMix sex);
-
 // "women", "men", "women and men": for titles and menus.
 QString describe(synth::SexMix sex);
 // "female", "male", "mixed" (settings, the command line) and back.

@@ -18,6 +18,7 @@
 #include "ui/Viewport.h"
 
 #include "core/model/TargetContradictions.h"
+#include "core/population/BuiltInPopulation.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -35,7 +36,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
@@ -97,8 +97,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusText_->setText(tr("Opening cancelled"));
   });
 
-  const QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
-  loader_.setCacheDirectory(cache.isEmpty() ? QString() : QDir(cache).filePath("models"));
+  // The CLI's folder ($XDG_CACHE_HOME/mensura/models), so that a built-in model made by one is
+  // read by the other.
+  loader_.setCacheDirectory(QString::fromStdString(defaultModelCacheDirectory().string()));
   connect(&loader_, &ModelLoader::progress, this, [this](QString step, int done, int total) {
     statusText_->setText(step + QString::fromUtf8("\u2026"));
     progress_->show();

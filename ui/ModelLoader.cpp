@@ -7,6 +7,7 @@
 #include "core/model/Training.h"
 #include "core/population/BodySize.h"
 #include "core/population/makehuman/MakeHumanImporter.h"
+#include "core/population/BuiltInPopulation.h"
 #include "ui/BuiltInPopulation.h"
 
 #include <QCryptographicHash>
@@ -84,43 +85,41 @@ void addFile(QCryptographicHash& hash, const std::filesystem::path& file) {
 
 QString ModelLoader::cacheFileIn(const QString& cacheDir, const ModelSource& source) {
   if (cacheDir.isEmpty() || source.kind == ModelSource::Kind::ModelFile) return {};
+  // The built-in model's file is the one `mensura-cli predict` makes and reads: one build for
+  // both.
+  if (source.kind == ModelSource::Kind::BuiltIn)
+    return QString::fromStdString(builtInModelCacheFile(cacheDir.toStdString(), source.sex).string());
   QCryptographicHash hash(QCryptographicHash::Sha1);
   hash.addData(QByteArray(MENSURA_VERSION));
-  if (source.kind == ModelSource::Kind::BuiltIn) {
-    hash.addData(builtInPopulationKey(source.sex).toUtf8());
-  } else {
-    if (source.kind == ModelSource::Kind::MakeHuman) {
-      // MakeHuman's data folder is large and never edited in place: its files' sizes and times.
-      hash.addData(QString("makehuman|subjects=%1|seed=1").arg(makeHumanSubjects).toUtf8());
-      const QFileInfo dir(source.path);
-      hash.addData(dir.canonicalFilePath().toUtf8());
-      QDirIterator it(dir.canonicalFilePath(), QDir::Files, QDirIterator::Subdirectories);
-      QStringList entries;
-      while (it.hasNext()) {
-        const QFileInfo f(it.next());
-        entries << QString("%1|%2|%3")
-                       .arg(f.filePath())
-                       .arg(f.size())
-                       .arg(f.lastModified().toMSecsSinceEpoch());
-      }
-      entries.sort();
-      hash.addData(entries.join('\n').toUtf8());
-    } else {
-      // The set's content, byte for byte: the manifest and every file it names. Sizes and
-      // times would miss a subject changed in place with its time restored; reading the files
-      // costs little next to training on them.
-      const TrainingSetManifest manifest = readTrainingSetManifest(source.path.toStdString());
-      addFile(hash, manifest.manifestFile);
-      addFile(hash, manifest.templateFile);
-      addFile(hash, manifest.measurementsFile);
-      for (const TrainingSetManifest::Subject& subject : manifest.subjects)
-        addFile(hash, subject.mesh);
+  if (source.kind == ModelSource::Kind::MakeHuman) {
+    // MakeHuman's data folder is large and never edited in place: its files' sizes and times.
+    hash.addData(QString("makehuman|subjects=%1|seed=1").arg(makeHumanSubjects).toUtf8());
+    const QFileInfo dir(source.path);
+    hash.addData(dir.canonicalFilePath().toUtf8());
+    QDirIterator it(dir.canonicalFilePath(), QDir::Files, QDirIterator::Subdirectories);
+    QStringList entries;
+    while (it.hasNext()) {
+      const QFileInfo f(it.next());
+      entries << QString("%1|%2|%3")
+                     .arg(f.filePath())
+                     .arg(f.size())
+                     .arg(f.lastModified().toMSecsSinceEpoch());
     }
+    entries.sort();
+    hash.addData(entries.join('\n').toUtf8());
+  } else {
+    // The set's content, byte for byte: the manifest and every file it names. Sizes and
+    // times would miss a subject changed in place with its time restored; reading the files
+    // costs little next to training on them.
+    const TrainingSetManifest manifest = readTrainingSetManifest(source.path.toStdString());
+    addFile(hash, manifest.manifestFile);
+    addFile(hash, manifest.templateFile);
+    addFile(hash, manifest.measurementsFile);
+    for (const TrainingSetManifest::Subject& subject : manifest.subjects)
+      addFile(hash, subject.mesh);
   }
-  const QString prefix = source.kind == ModelSource::Kind::BuiltIn
-                             ? "builtin-" + toSettingsString(source.sex) + "-"
-                         : source.kind == ModelSource::Kind::MakeHuman ? QString("makehuman-")
-                                                                       : QString("set-");
+  const QString prefix = source.kind == ModelSource::Kind::MakeHuman ? QString("makehuman-")
+                                                                     : QString("set-");
   return QDir(cacheDir).filePath(prefix + hash.result().toHex().left(16) + modelFileExtension);
 }
 

@@ -78,6 +78,12 @@ void removeOtherVersions(const fs::path& kept, synth::SexMix sex) {
 
 } // namespace
 
+std::string builtInPopulationName(synth::SexMix sex) {
+  return std::string("Mensura built-in population (") +
+         (sex == synth::SexMix::Female ? "women" : sex == synth::SexMix::Male ? "men" : "women and men") +
+         ")";
+}
+
 fs::path builtInModelCacheFile(const fs::path& cacheDirectory, synth::SexMix sex) {
   return cacheDirectory / (cachePrefix(sex) + hashOf(builtInPopulationKey(sex)) + modelFileExtension);
 }
@@ -101,9 +107,7 @@ std::shared_ptr<const Model> builtInModel(synth::SexMix sex, const fs::path& cac
   options.cancel = cancel;
   if (progress) options.progress = [&](int done, int total) { progress("generating", done, total); };
   TrainingSet set = synth::generateSyntheticPopulation(options);
-  set.name = std::string("Mensura built-in population (") +
-             (sex == synth::SexMix::Female ? "women" : sex == synth::SexMix::Male ? "men" : "women and men") +
-             ")";
+  set.name = builtInPopulationName(sex);
   auto model = std::make_shared<const Model>(trainModel(set, {}, progress, cancel));
   if (!cache.empty()) {
     try {

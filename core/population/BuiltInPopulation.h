@@ -31,7 +31,11 @@ std::optional<synth::SexMix> sexMixFromString(const std::string& text);
 // when neither is set (then nothing is cached).
 std::filesystem::path defaultModelCacheDirectory();
 
-// The cache file of a sex's built-in model in `cacheDirectory`.
+// "Mensura built-in population (men)": the set's and so the model's name.
+std::string builtInPopulationName(synth::SexMix sex);
+
+// The cache file of a sex's built-in model in `cacheDirectory`, shared by the CLI and the
+// designer.
 std::filesystem::path builtInModelCacheFile(const std::filesystem::path& cacheDirectory,
                                             synth::SexMix sex);
 

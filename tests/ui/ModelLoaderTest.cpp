@@ -5,6 +5,7 @@
 
 #include "core/common/InputError.h"
 #include "core/io/ModelFile.h"
+#include "core/population/BuiltInPopulation.h"
 
 #include <QDir>
 #include <QFile>
@@ -24,6 +25,19 @@ namespace fs = std::filesystem;
 class ModelLoaderTest : public QObject {
   Q_OBJECT
 private slots:
+  // The designer reads and writes the built-in model where mensura-cli does: one build for both.
+  void sharesTheBuiltInModelWithTheCli() {
+    ModelLoader loader;
+    loader.setCacheDirectory("/some/cache");
+    for (const synth::SexMix sex : {synth::SexMix::Female, synth::SexMix::Male, synth::SexMix::Mixed}) {
+      ModelSource source;
+      source.kind = ModelSource::Kind::BuiltIn;
+      source.sex = sex;
+      QCOMPARE(loader.cacheFile(source),
+               QString::fromStdString(builtInModelCacheFile("/some/cache", sex).string()));
+    }
+  }
+
   void keysASetByItsContent() {
     QTemporaryDir dir;
     const fs::path set = fs::path(dir.path().toStdString()) / "set";
