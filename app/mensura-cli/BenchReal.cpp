@@ -95,7 +95,7 @@ std::string report(const std::string& title, const std::vector<Case>& cases,
                    const std::vector<Outcome>& outcomes, double wallSeconds, int worstRows) {
   std::ostringstream out;
   char line[512];
-  std::size_t broken = 0, adjusted = 0, implausible = 0, beyondP99 = 0;
+  std::size_t broken = 0, brokenContradicting = 0, adjusted = 0, implausible = 0, beyondP99 = 0;
   std::map<std::string, std::size_t> failures;
   std::vector<double> cpu;
   std::map<std::string, std::vector<double>> errors; // by measurement name, in model order below
@@ -103,6 +103,7 @@ std::string report(const std::string& title, const std::vector<Case>& cases,
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const Outcome& o = outcomes[k];
     broken += o.broken;
+    brokenContradicting += o.broken && o.adjusted;
     adjusted += o.adjusted;
     implausible += !o.failedChecks.empty();
     beyondP99 += o.mahalanobisPercentile > 99.0;
@@ -117,11 +118,13 @@ std::string report(const std::string& title, const std::vector<Case>& cases,
   out << "## " << title << "\n\n";
   std::snprintf(line, sizeof line,
                 "%zu bodies in %.0f s wall (%.3f s per body; CPU per body median %.3f s, p95 "
-                "%.3f s). Broken (a girth > 10 mm or another measurement > 1 mm off): %zu. "
-                "Failing a plausibility check: %zu. Targets that contradict (fitted by shares): "
-                "%zu. Leading-components Mahalanobis beyond the training set's P99: %zu (%.1f %%).\n\n",
+                "%.3f s). Broken (a girth > 10 mm or another measurement > 1 mm off): %zu, %zu of "
+                "them with targets that contradict. Failing a plausibility check: %zu. Targets that "
+                "contradict (fitted by shares): %zu. Leading-components Mahalanobis beyond the "
+                "training set's P99: %zu (%.1f %%).\n\n",
                 cases.size(), wallSeconds, cases.empty() ? 0.0 : wallSeconds / double(cases.size()),
-                quantile(cpu, 0.5), quantile(cpu, 0.95), broken, implausible, adjusted, beyondP99,
+                quantile(cpu, 0.5), quantile(cpu, 0.95), broken, brokenContradicting, implausible,
+                adjusted, beyondP99,
                 cases.empty() ? 0.0 : 100.0 * double(beyondP99) / double(cases.size()));
   out << line;
   out << "| measurement | bodies | median | p95 | p99 | max (mm) |\n|---|---|---|---|---|---|\n";

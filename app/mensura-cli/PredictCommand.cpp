@@ -84,13 +84,13 @@ JsonValue reportOf(const Model& model, const PredictionParameters& p, const Pred
     v.set("finalEnergy", s.finalEnergy);
     v.set("rejected", s.rejected);
     if (s.rejected) v.set("rejectedBecause", s.rejectedBecause);
+    if (!s.retriedBecause.empty()) v.set("retriedBecause", s.retriedBecause);
     return v;
   };
   stage("featureAnalysis", r.featureAnalysis);
   stage("stage1", r.stage1);
   JsonValue& stage2 = stage("stage2", r.stage2);
   stage2.set("lambda", r.stage2.lambda);
-  if (!r.stage2.retriedBecause.empty()) stage2.set("retriedBecause", r.stage2.retriedBecause);
   doc.set("mahalanobis", r.mahalanobis);
   doc.set("plausibility", plausibilityToJson(r.plausibility));
   JsonValue& contradictions = doc.set("contradictions", JsonValue::array());
@@ -129,6 +129,7 @@ void printSummary(const Model& model, const PredictionParameters& p, const Predi
   for (const auto& [name, stage] : {std::pair{"feature analysis", &r.featureAnalysis},
                                     std::pair{"stage 1", &r.stage1}, std::pair{"stage 2", &r.stage2}})
     if (stage->rejected) std::printf("%s not kept: %s\n", name, stage->rejectedBecause.c_str());
+  if (!r.stage1.retriedBecause.empty()) std::printf("stage 1: %s\n", r.stage1.retriedBecause.c_str());
   // Targets no body meets together, once per reason: what was fitted instead.
   for (std::size_t i = 0; i < r.adjustedTargets.size(); ++i) {
     const std::string& reason = r.adjustedTargets[i].reason;

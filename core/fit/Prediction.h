@@ -58,7 +58,8 @@ struct PredictionParameters {
   // depend on it. A GUI at 60k triangles might choose 5.
   int stage1MeshInterval = 1;
   // Stage 2 is judged and retried with stronger smoothing when it makes the body implausible
-  // (stage2LambdaSchedule). false: the paper's stage 2, kept whatever it does to the body.
+  // (stage2LambdaSchedule), and stage 1 backs off towards feature analysis when it does.
+  // false: the paper's stages, kept whatever they do to the body.
   bool stage2Guard = true;
 };
 
@@ -108,12 +109,14 @@ struct StageReport {
   double misfit = 0.0;
   // The stage's own result was not kept: its shape had a girth that was not one closed loop,
   // or it fitted the targets worse than its start, which was kept instead (so the pipeline is
-  // never worse than feature analysis alone). For feature analysis: its weights had to be
-  // shrunk towards the mean.
+  // never worse than feature analysis alone), or (stages 1 and 2, when guarded) it made the
+  // body fail a plausibility check its start passes. For feature analysis: its weights had to
+  // be shrunk towards the mean.
   bool rejected = false;
   std::string rejectedBecause; // why, for reports; empty when kept
   double lambda = 0.0; // stage 2: the smoothness weight of its last attempt (stage2LambdaSchedule)
-  // Stage 2: what each weaker attempt broke ("lambda 0.1: fins (...)"), empty if none was retried.
+  // Stage 2: what each weaker attempt broke ("lambda 0.1: fins (...)"); stage 1: that it kept
+  // only part of its step, and why. Empty if nothing was retried.
   std::string retriedBecause;
 };
 

@@ -209,6 +209,10 @@ struct Predictor::Impl {
   // weighting: in, PerMeasurement (each measurement by its error in mm) or the paper's.
   State shapeSpaceStage(const Call& call, const State& start, StageReport& report,
                         EnergyWeighting weighting) const;
+  // Stage 1's result when it makes the body fail a check that feature analysis's passes (a
+  // flange around the hips, far out in the shape space): the furthest sound point on the way
+  // back to feature analysis's weights, else feature analysis's, with report saying why.
+  State guardStage1(const Call& call, const State& start, State result, StageReport& report) const;
   // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
   // When its result fails a plausibility check that its start passes (a fin pulled out to
   // stretch a hull), it runs again with a stronger smoothness weight (stage2LambdaSchedule),
@@ -299,6 +303,30 @@ Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const 
   State result{z, std::make_shared<const Vertices>(shapeOf(z)), {}};
   result.measured = call.measure(*result.shape);
   return keep(result.measured, start.measured, report) ? result : start;
+}
+
+Predictor::Impl::State Predictor::Impl::guardStage1(const Call& call, const State& start,
+                                                    State result, StageReport& report) const {
+  if (!judge || !call.parameters.stage2Guard || result.shape == start.shape) return result;
+  const Plausibility body = assess(result);
+  if (body.plausible()) return result;
+  const Plausibility before = assess(start);
+  std::vector<std::string> broke = newFailures(body, before);
+  if (broke.empty()) return result;
+  for (const double t : {0.5, 0.25}) {
+    State between{start.z + t * (result.z - start.z), nullptr, {}};
+    between.shape = std::make_shared<const Vertices>(shapeOf(between.z));
+    between.measured = call.measure(*between.shape);
+    if (!between.measured.sound() || between.measured.misfit > start.measured.misfit) continue;
+    if (newFailures(assess(between), before).empty()) {
+      report.retriedBecause = "its own result broke the body (" + joined(broke) + "); kept " +
+                              std::to_string(int(100 * t)) + " % of its step";
+      return between;
+    }
+  }
+  report.rejected = true;
+  report.rejectedBecause = "it made the body implausible: " + joined(broke);
+  return start;
 }
 
 Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const State& start,
@@ -429,7 +457,9 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     // Each measurement by its error in mm (EnergyWeighting::PerMeasurement): with the paper's
     // weights stature outweighs a girth by 10^8, and from a feature-analysis start whose girths
     // were 2 mm off stage 1 met the lengths to a micrometre and left the girths 10-40 mm off.
-    state = shapeSpaceStage(call, state, result.stage1, EnergyWeighting::PerMeasurement);
+    state = guardStage1(call, state,
+                        shapeSpaceStage(call, state, result.stage1, EnergyWeighting::PerMeasurement),
+                        result.stage1);
     stage1.stop(result.stage1);
     result.stage1.misfit = state.measured.misfit;
     record(state, &MeasurementOutcome::afterStage1);
