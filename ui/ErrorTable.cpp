@@ -93,12 +93,25 @@ void ErrorTable::refresh() {
     name->setData(Qt::UserRole, i);
     name->setToolTip(QString::fromStdString(d.name));
     setItem(i, Name, name);
-    setItem(i, Target, new NumberItem(o.target, formatValue(d, o.target, unit, false)));
+    // An inferred value is an expectation, ± its conditional SD: orange where the body is
+    // further from it than that, so that pinning the displayed value would move the body.
+    const bool missesExpectation = !pinned && std::abs(error) > o.inferredSd;
+    auto* target = new NumberItem(
+        o.target, pinned ? formatValue(d, o.target, unit, false)
+                         : formatValue(d, o.target, unit, false) + " ± " +
+                               formatValue(d, o.inferredSd, unit, false));
+    if (!pinned)
+      target->setToolTip(tr("Inferred: what bodies with the set measurements have on average, "
+                            "± their standard deviation"));
+    setItem(i, Target, target);
     setItem(i, Achieved, new NumberItem(o.achieved, formatValue(d, o.achieved, unit, false)));
     auto* e = new NumberItem(std::abs(error), formatSignedValue(d, error, unit, 0, false));
     if (pinned) {
       const render::Rgb c = render::errorColour(error);
       e->setForeground(QColor(c[0], c[1], c[2]).darker(130));
+    } else if (missesExpectation) {
+      e->setForeground(QColor(200, 110, 0));
+      e->setToolTip(tr("Further from the expectation than its standard deviation"));
     }
     setItem(i, ErrorMm, e);
     const double percent = o.target > 0 ? 100.0 * error / o.target : 0.0;

@@ -67,6 +67,7 @@ JsonValue reportOf(const Model& model, const PredictionParameters& p, const Pred
     if (o.inferred) {
       e.set("target", "inferred");
       e.set("inferredValue", o.target);
+      e.set("inferredSd", o.inferredSd);
     } else {
       e.set("target", o.target);
     }

@@ -90,6 +90,9 @@ using ProgressCallback = std::function<void(const Progress&)>;
 struct MeasurementOutcome {
   double target = 0.0;  // given, or inferred from the given ones
   bool inferred = false;
+  // Inferred ones: the conditional SD of the training measurements given the set ones
+  // (InferredMeasurements::sd). A body misses its expectation when |error| exceeds it.
+  double inferredSd = 0.0;
   double afterFeatureAnalysis = 0.0;
   double afterStage1 = 0.0; // equals afterFeatureAnalysis for method fa
   double achieved = 0.0;    // at the end

@@ -256,6 +256,7 @@ Predictor::Impl::State Predictor::Impl::featureAnalysis(const Call& call,
     MeasurementOutcome& o = result.measurements[std::size_t(i)];
     o.target = inferred.values(i);
     o.inferred = inferred.inferred[std::size_t(i)];
+    o.inferredSd = inferred.sd(i);
   }
   return state;
 }

@@ -32,9 +32,11 @@ InferredMeasurements inferMeasurements(const MeasurementStatistics& statistics,
   InferredMeasurements out;
   out.values = statistics.mean;
   out.inferred.assign(static_cast<std::size_t>(m), true);
+  out.sd = statistics.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   for (Eigen::Index i : g) {
     out.values(i) = *given[static_cast<std::size_t>(i)];
     out.inferred[static_cast<std::size_t>(i)] = false;
+    out.sd(i) = 0.0;
   }
   if (g.empty() || u.empty()) return out;
 
@@ -56,17 +58,22 @@ InferredMeasurements inferMeasurements(const MeasurementStatistics& statistics,
   const Eigen::VectorXd lambda = eigen.eigenvalues();
   // Eigenvalues are variances: the negligible spread squared.
   const double cutoff = kNegligibleSpread * kNegligibleSpread * std::max(lambda.maxCoeff(), 0.0);
-  Eigen::VectorXd coords = eigen.eigenvectors().transpose() * deviation;
-  for (Eigen::Index i = 0; i < ng; ++i)
-    coords(i) = lambda(i) > cutoff ? coords(i) / lambda(i) : 0.0;
-  const Eigen::VectorXd solved = eigen.eigenvectors() * coords; // S_gg^+ (P_g - mu_g), scaled
+  Eigen::VectorXd inverse = lambda; // of the kept eigenvalues, 0 for the negligible ones
+  for (Eigen::Index i = 0; i < ng; ++i) inverse(i) = lambda(i) > cutoff ? 1.0 / lambda(i) : 0.0;
+  // S_gg^+ (P_g - mu_g), in correlation units.
+  const Eigen::VectorXd solved =
+      eigen.eigenvectors() * inverse.asDiagonal() * (eigen.eigenvectors().transpose() * deviation);
 
   for (Eigen::Index i : u) {
     if (scale(i) == 0.0) continue; // a constant measurement stays at its mean
-    double shift = 0.0;
+    Eigen::VectorXd rug(ng); // correlations of i with the given ones
     for (Eigen::Index a = 0; a < ng; ++a)
-      shift += statistics.covariance(i, g[a]) * scale(i) * scale(g[a]) * solved(a);
-    out.values(i) += shift / scale(i);
+      rug(a) = statistics.covariance(i, g[a]) * scale(i) * scale(g[a]);
+    out.values(i) += rug.dot(solved) / scale(i);
+    // Conditional variance in correlation units: 1 - r_ug S_gg^+ r_gu.
+    const Eigen::VectorXd projected = eigen.eigenvectors().transpose() * rug;
+    const double explained = projected.dot(inverse.asDiagonal() * projected);
+    out.sd(i) = std::sqrt(std::max(1.0 - explained, 0.0)) / scale(i);
   }
   return out;
 }

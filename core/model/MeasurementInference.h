@@ -20,6 +20,10 @@ MeasurementStatistics measurementStatistics(const Eigen::MatrixXd& measurements)
 struct InferredMeasurements {
   Eigen::VectorXd values;     // M: the given value, or the conditional mean
   std::vector<bool> inferred; // M: true where the value was not given
+  // M: where inferred, the conditional standard deviation, sqrt(S_uu - S_ug S_gg^+ S_gu) on
+  // the diagonal: how far a body with the given values typically lies from the value; 0 where
+  // given.
+  Eigen::VectorXd sd;
 };
 
 // statistics: in, of M measurements; given: in, M entries, nullopt = not set.

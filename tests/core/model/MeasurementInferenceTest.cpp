@@ -47,6 +47,12 @@ private slots:
     const Eigen::Vector2d dev(1820.0 - s.mean(0), 950.0 - s.mean(2));
     const double expected = s.mean(1) + (s1g * sgg.inverse() * dev)(0);
     QVERIFY(std::abs(out.values(1) - expected) < 1e-9);
+    // Its conditional SD, sqrt(S_11 - S_1g S_gg^-1 S_g1); none for the given ones.
+    const double variance = s.covariance(1, 1) - (s1g * sgg.inverse() * s1g.transpose())(0);
+    QVERIFY(std::abs(out.sd(1) - std::sqrt(variance)) < 1e-9);
+    QVERIFY(out.sd(1) < std::sqrt(s.covariance(1, 1))); // knowing the others narrows it
+    QCOMPARE(out.sd(0), 0.0);
+    QCOMPARE(out.sd(2), 0.0);
     QCOMPARE(out.values(0), 1820.0);
     QCOMPARE(out.values(2), 950.0);
     QCOMPARE(out.inferred, (std::vector<bool>{false, true, false}));
@@ -54,6 +60,8 @@ private slots:
 
   void nothingGivenIsTheMeanAndEverythingGivenIsKept() {
     const MeasurementStatistics s = toyGaussian();
+    QVERIFY((inferMeasurements(s, {std::nullopt, std::nullopt, std::nullopt}).sd -
+             s.covariance.diagonal().cwiseSqrt()).norm() < 1e-12); // nothing known: the SDs
     const InferredMeasurements none = inferMeasurements(s, {std::nullopt, std::nullopt, std::nullopt});
     QVERIFY((none.values - s.mean).norm() == 0.0);
     QCOMPARE(none.inferred, (std::vector<bool>{true, true, true}));
