@@ -20,9 +20,9 @@ void addPredictionOptions(CommandLine& cl) {
                   shortNumber(row.defaultValue()));
   }
   cl.flag("paper-stop", "the paper's criteria (4.3) alone: --length-tolerance 0 --misfit-share 0")
-      .flag("unguarded", "keep stage 2's body even when it fails a plausibility check that its "
-                         "start passes (the paper's stage 2; default: retry with stronger "
-                         "smoothing, else keep stage 1)");
+      .flag("unguarded", "keep each stage's body even when it fails a plausibility check that "
+                         "its start passes (the paper's stages; default: stage 1 keeps part of "
+                         "its step, stage 2 retries with stronger smoothing, else neither is kept)");
 }
 
 PredictionParameters predictionParametersFrom(const CommandLine& cl) {
