@@ -20,6 +20,13 @@ struct Setup {
     }
   }
 };
+// Relative difference between E_m's gradient at p and central finite differences.
+double gradientError(const MeasurementEnergy& e, const Vertices& p) {
+  Vertices analytic;
+  e.value(p, analytic);
+  const Vertices numeric = test::numericGradient([&](const Vertices& x) { return e.value(x); }, p, 1e-4);
+  return test::relativeDifference(analytic, numeric);
+}
 } // namespace
 
 class MeasurementEnergyTest : public QObject {
@@ -97,12 +104,7 @@ private slots:
     std::normal_distribution<double> normal(0.0, 0.5);
     for (Eigen::Index i = 0; i < p.size(); ++i)
       p.data()[i] += normal(rng); // away from the linearisation point
-    Vertices analytic;
-    e.value(p, analytic);
-    const Vertices numeric =
-        test::numericGradient([&](const Vertices& x) { return e.value(x); }, p, 1e-4);
-    QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-6,
-             qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
+    QVERIFY2(gradientError(e, p) < 1e-6, qPrintable(QString::number(gradientError(e, p))));
   }
 
   // Per measurement, every segment off by the same share costs the measurement's own error
@@ -124,13 +126,8 @@ private slots:
     Setup off(1.03);
     const MeasurementEnergy e(off.lins, off.targets, off.toy.mesh.vertices,
                               EnergyWeighting::PerMeasurement);
-    Vertices p = e.gather(off.toy.mesh.vertices);
-    Vertices analytic;
-    e.value(p, analytic);
-    const Vertices numeric =
-        test::numericGradient([&](const Vertices& x) { return e.value(x); }, p, 1e-4);
-    QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-4,
-             qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
+    const Vertices p = e.gather(off.toy.mesh.vertices);
+    QVERIFY2(gradientError(e, p) < 1e-4, qPrintable(QString::number(gradientError(e, p))));
   }
 
   void residualsAndTheirGradients() {
