@@ -479,8 +479,10 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     if (result.stage2.rejected) {
       StageReport paperStage1, again;
       std::optional<Plausibility> judgedAgain;
-      const State start =
-          shapeSpaceStage(call, featureAnalysisState, paperStage1, EnergyWeighting::Paper);
+      const State start = guardStage1(
+          call, featureAnalysisState,
+          shapeSpaceStage(call, featureAnalysisState, paperStage1, EnergyWeighting::Paper),
+          paperStage1);
       State other = vertexStage(call, start, again, judgedAgain);
       if (!again.rejected && other.measured.misfit < state.measured.misfit) {
         again.iterations += result.stage2.iterations;
