@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace mensura::ui {
 
@@ -144,13 +143,8 @@ void DesignSession::setModel(LoadedModel model) {
   }
   // The other side of every "_left" / "_right" pair.
   otherSide_.assign(std::size_t(m.measurementCount()), -1);
-  for (int i = 0; i < m.measurementCount(); ++i) {
-    const std::string& name = definition(i).name;
-    for (const auto& [from, to] : {std::pair{"_left", "_right"}, std::pair{"_right", "_left"}})
-      if (name.size() > std::strlen(from) && name.ends_with(from))
-        otherSide_[std::size_t(i)] =
-            m.measurementSet.indexOf(name.substr(0, name.size() - std::strlen(from)) + to);
-  }
+  for (int i = 0; i < m.measurementCount(); ++i)
+    otherSide_[std::size_t(i)] = m.measurementSet.otherSideOf(i);
   undo_.clear();
   shape_.reset();
   stage1Shape_.reset();

@@ -1,6 +1,8 @@
 #include "core/measure/MeasurementDefinition.h"
 
 #include <array>
+#include <string_view>
+#include <utility>
 
 namespace mensura {
 namespace {
@@ -18,6 +20,16 @@ std::optional<Enum> fromName(const std::array<const char*, N>& names, const std:
 int MeasurementSet::indexOf(const std::string& name) const {
   for (std::size_t i = 0; i < measurements.size(); ++i)
     if (measurements[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int MeasurementSet::otherSideOf(int index) const {
+  if (index < 0 || std::size_t(index) >= measurements.size()) return -1;
+  const std::string& name = measurements[std::size_t(index)].name;
+  for (const auto& [from, to] : {std::pair<std::string_view, std::string_view>{"_left", "_right"},
+                                 std::pair<std::string_view, std::string_view>{"_right", "_left"}})
+    if (name.size() > from.size() && name.ends_with(from))
+      return indexOf(name.substr(0, name.size() - from.size()) + std::string(to));
   return -1;
 }
 

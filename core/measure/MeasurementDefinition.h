@@ -79,6 +79,8 @@ struct MeasurementSet {
 
   // Index of the measurement with that name, or -1.
   int indexOf(const std::string& name) const;
+  // Index of the other side's measurement ("x_left" for "x_right" and back), or -1.
+  int otherSideOf(int index) const;
 };
 
 const char* toString(MeasurementKind kind);

@@ -4,26 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <variant>
 
 namespace mensura {
 
-namespace {
-
-// "x_left" <-> "x_right"; "" for a name without a side.
-std::string mirrorName(const std::string& name) {
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"_left", "_right"},
-                                 std::pair<std::string, std::string>{"_right", "_left"}})
-    if (name.size() > from.size() && name.compare(name.size() - from.size(), from.size(), from) == 0)
-      return name.substr(0, name.size() - from.size()) + to;
-  return "";
-}
-
-} // namespace
-
 std::vector<LandmarkTriangle> landmarkTriangles(const Model& model) {
   const auto& ms = model.measurementSet.measurements;
   const Eigen::MatrixXd& training = model.trainingMeasurements;
+  if (training.rows() == 0 || training.cols() != Eigen::Index(ms.size())) return {};
   // Each straight-line measurement by its pair of landmark vertices.
   std::map<std::pair<int, int>, int> byEnds;
   for (std::size_t i = 0; i < ms.size(); ++i)
@@ -33,28 +22,21 @@ std::vector<LandmarkTriangle> landmarkTriangles(const Model& model) {
     const auto it = byEnds.find(std::minmax(a, b));
     return it == byEnds.end() ? -1 : it->second;
   };
+  std::set<int> landmarks;
+  for (const auto& [ends, index] : byEnds) landmarks.insert({ends.first, ends.second});
   std::vector<LandmarkTriangle> out;
-  for (const auto& [ends, longest] : byEnds) {
-    std::vector<int> apexes; // landmarks joined to both ends
-    for (const auto& [other, index] : byEnds) {
-      for (const int apex : {other.first, other.second}) {
-        if (apex == ends.first || apex == ends.second) continue;
-        if (side(ends.first, apex) >= 0 && side(apex, ends.second) >= 0 &&
-            std::find(apexes.begin(), apexes.end(), apex) == apexes.end())
-          apexes.push_back(apex);
-      }
-    }
-    for (const int apex : apexes) {
+  for (const auto& [ends, longest] : byEnds)
+    for (const int apex : landmarks) { // a landmark joined to both ends closes a triangle
+      if (apex == ends.first || apex == ends.second) continue;
       LandmarkTriangle t;
       t.longest = longest;
       t.others = {side(ends.first, apex), side(apex, ends.second)};
-      if (training.rows() == 0 || training.cols() != Eigen::Index(ms.size())) continue;
-      t.flattest = (training.col(longest) - training.col(t.others[0]) - training.col(t.others[1]))
-                       .maxCoeff();
-      t.flattest = std::min(t.flattest, 0.0);
+      if (t.others[0] < 0 || t.others[1] < 0) continue;
+      t.flattest = std::min(
+          (training.col(longest) - training.col(t.others[0]) - training.col(t.others[1])).maxCoeff(),
+          0.0);
       out.push_back(t);
     }
-  }
   return out;
 }
 
@@ -88,10 +70,9 @@ std::vector<TargetAdjustment> fitTargetsToTriangles(const Model& model,
       const double before = *targets[std::size_t(index)];
       adjust(index, sign * share, reason);
       // The twin on the other side, given alike, stays alike.
-      const std::string twin = mirrorName(ms[std::size_t(index)].name);
-      for (std::size_t j = 0; j < ms.size(); ++j)
-        if (!twin.empty() && ms[j].name == twin && targets[j] && *targets[j] == before)
-          adjust(int(j), sign * share, reason);
+      const int twin = model.measurementSet.otherSideOf(index);
+      if (twin >= 0 && targets[std::size_t(twin)] && *targets[std::size_t(twin)] == before)
+        adjust(twin, sign * share, reason);
     }
   }
   return out;
