@@ -55,6 +55,19 @@ ModelLoader::~ModelLoader() {
 
 void ModelLoader::cancel() {
   if (cancel_) cancel_->cancel();
+  ++generation_; // what the cancelled load still posts is dropped
+  busy_ = false;
+}
+
+void ModelLoader::post(unsigned generation, bool finished, std::function<void()> emitSignal) {
+  QMetaObject::invokeMethod(
+      this,
+      [this, generation, finished, emitSignal = std::move(emitSignal)] {
+        if (generation != generation_) return;
+        if (finished) busy_ = false;
+        emitSignal();
+      },
+      Qt::QueuedConnection);
 }
 
 void ModelLoader::removeStaleBuiltInCaches(const QString& kept) {
@@ -128,23 +141,27 @@ void ModelLoader::load(const ModelSource& source) {
   if (thread_.joinable()) thread_.join();
   cancel_.emplace();
   busy_ = true;
-  thread_ = std::thread(&ModelLoader::run, this, source, cacheDir_, cancel_->token());
+  thread_ = std::thread(&ModelLoader::run, this, source, cacheDir_, cancel_->token(), generation_);
 }
 
-void ModelLoader::run(ModelSource source, QString cacheDir, CancellationToken cancel) {
+void ModelLoader::run(ModelSource source, QString cacheDir, CancellationToken cancel,
+                      unsigned generation) {
+  const auto report = [&](const QString& step, int done, int total) {
+    post(generation, false, [this, step, done, total] { emit progress(step, done, total); });
+  };
   try {
     if (source.kind == ModelSource::Kind::TrainingSet)
-      emit progress(tr("Checking the training set"), 0, 1);
+      report(tr("Checking the training set"), 0, 1);
     const QString cache = cacheFileIn(cacheDir, source); // reads the set's files: off the GUI thread
     std::shared_ptr<const Model> model;
     bool fromCache = false;
     const std::string sourceText = source.describe().toStdString();
 
     if (source.kind == ModelSource::Kind::ModelFile) {
-      emit progress(tr("Reading the model"), 0, 1);
+      report(tr("Reading the model"), 0, 1);
       model = std::make_shared<const Model>(readModel(source.path.toStdString()));
     } else if (!cache.isEmpty() && QFileInfo::exists(cache)) {
-      emit progress(tr("Reading the cached model"), 0, 1);
+      report(tr("Reading the cached model"), 0, 1);
       try {
         model = std::make_shared<const Model>(readModel(cache.toStdString()));
         fromCache = true;
@@ -159,17 +176,17 @@ void ModelLoader::run(ModelSource source, QString cacheDir, CancellationToken ca
                                        ? tr("Generating the built-in bodies")
                                        : tr("Loading the training bodies");
       const LoadProgress subjects = [&](int done, int total) {
-        emit progress(subjectsStep, done, total);
+        report(subjectsStep, done, total);
       };
       if (source.kind == ModelSource::Kind::BuiltIn) {
-        emit progress(tr("Meshing the body template"), 0, 0); // before the first body
+        report(tr("Meshing the body template"), 0, 0); // before the first body
         set = builtInPopulation(source.sex, subjects, cancel);
       } else if (source.kind == ModelSource::Kind::MakeHuman) {
         makehuman::MakeHumanImportOptions options;
         options.dataDir = source.path.toStdString();
         options.subjects = makeHumanSubjects;
         options.progress = [&](int done, int total) {
-          emit progress(tr("Importing MakeHuman bodies"), done, total);
+          report(tr("Importing MakeHuman bodies"), done, total);
         };
         options.cancel = cancel;
         set = makehuman::importMakeHuman(options);
@@ -182,7 +199,7 @@ void ModelLoader::run(ModelSource source, QString cacheDir, CancellationToken ca
       }
       cancel.throwIfCancelled();
       const TrainingProgress training = [&](const std::string& step, int done, int total) {
-        emit progress(tr("Training: %1").arg(QString::fromStdString(step)), done, total);
+        report(tr("Training: %1").arg(QString::fromStdString(step)), done, total);
       };
       model = std::make_shared<const Model>(trainModel(set, {}, training, cancel));
       if (!cache.isEmpty()) {
@@ -196,16 +213,16 @@ void ModelLoader::run(ModelSource source, QString cacheDir, CancellationToken ca
       }
     }
     cancel.throwIfCancelled();
-    emit progress(tr("Preparing the predictor"), 0, 1);
+    report(tr("Preparing the predictor"), 0, 1);
     auto ready = std::make_shared<const LoadedModel>(prepareModel(model, source.describe()));
     cancel.throwIfCancelled();
-    busy_ = false;
-    emit loaded(std::move(ready), fromCache);
+    post(generation, true, [this, ready, fromCache] { emit loaded(ready, fromCache); });
   } catch (const Cancelled&) {
-    busy_ = false;
+    // cancel() has ended the load already.
   } catch (const std::exception& e) {
-    busy_ = false;
-    emit failed(QString::fromStdString(e.what()));
+    post(generation, true, [this, message = QString::fromStdString(e.what())] {
+      emit failed(message);
+    });
   }
 }
 

@@ -4,7 +4,8 @@
 // imported from a MakeHuman 1.x data folder (then trained) or a model file. Trained models are
 // cached (core/io/ModelFile) under the cache folder, keyed by the source, so a second start is
 // instant; a training set's key is a hash of its files' content. A newer load cancels the
-// running one. Errors come back as one line naming the file and the reason.
+// running one. Errors come back as one line naming the file and the reason. Every signal is
+// emitted on the loader's own (GUI) thread, and none of a cancelled or superseded load's.
 
 #include "core/population/synthetic/SyntheticPopulation.h"
 #include "ui/DesignSession.h"
@@ -12,7 +13,7 @@
 #include <QObject>
 #include <QString>
 
-#include <atomic>
+#include <functional>
 #include <memory>
 #include <thread>
 
@@ -43,6 +44,8 @@ public:
 
   void load(const ModelSource& source);
   void cancel();
+  // From load() until its loaded or failed signal has been emitted, or until cancel(): there is
+  // no moment at which neither a model is pending nor its result delivered.
   bool busy() const { return busy_; }
 
   // The cache file a source would use (empty when there is no cache or no stable key). For a
@@ -63,12 +66,16 @@ signals:
 
 private:
   static QString cacheFileIn(const QString& cacheDir, const ModelSource& source);
-  void run(ModelSource source, QString cacheDir, CancellationToken cancel);
+  void run(ModelSource source, QString cacheDir, CancellationToken cancel, unsigned generation);
+  // Runs `emitSignal` on the loader's thread unless a later load() or cancel() came first;
+  // `finished` ends the load (busy() turns false just before the signal).
+  void post(unsigned generation, bool finished, std::function<void()> emitSignal);
 
   QString cacheDir_;
   std::thread thread_;
   std::optional<CancellationSource> cancel_;
-  std::atomic<bool> busy_{false};
+  unsigned generation_ = 0; // the current load's number; the GUI thread's alone
+  bool busy_ = false;
 };
 
 } // namespace mensura::ui

@@ -1,6 +1,7 @@
 // The model cache (ui/ModelLoader): a training set's cache key is its files' content, so a
 // subject changed in place with its size and time restored trains again; writing a new built-in
-// model removes the built-in models of other versions beside it, and nothing else.
+// model removes the built-in models of other versions beside it, and nothing else. A load is
+// busy until its result is delivered, and a cancelled or superseded one delivers nothing.
 #include "ui/ModelLoader.h"
 
 #include "core/common/InputError.h"
@@ -8,12 +9,15 @@
 #include "core/population/BuiltInPopulation.h"
 
 #include <QDir>
+#include <QSignalSpy>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -24,7 +28,43 @@ namespace fs = std::filesystem;
 
 class ModelLoaderTest : public QObject {
   Q_OBJECT
+  static ModelSource modelFile(const QString& path) {
+    return {ModelSource::Kind::ModelFile, path};
+  }
+
 private slots:
+  // The designer queues a design dropped with its set while busy(): busy() may not turn false
+  // before the set's model (here: its error) reaches the GUI thread.
+  void staysBusyUntilItsResultIsDelivered() {
+    ModelLoader loader;
+    QSignalSpy failed(&loader, &ModelLoader::failed);
+    loader.load(modelFile("/no/such/model.mensura-model"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300)); // the thread has ended
+    QVERIFY(loader.busy());
+    QCOMPARE(failed.count(), 0);
+    QTRY_COMPARE(failed.count(), 1);
+    QVERIFY(!loader.busy());
+    QVERIFY2(failed.at(0).at(0).toString().contains("/no/such/model.mensura-model"),
+             qPrintable(failed.at(0).at(0).toString()));
+  }
+
+  void aCancelledOrSupersededLoadDeliversNothing() {
+    ModelLoader loader;
+    QSignalSpy failed(&loader, &ModelLoader::failed);
+    loader.load(modelFile("/no/such/first.mensura-model"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    loader.load(modelFile("/no/such/second.mensura-model"));
+    QTRY_COMPARE(failed.count(), 1);
+    QVERIFY(failed.at(0).at(0).toString().contains("second"));
+
+    loader.load(modelFile("/no/such/third.mensura-model"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    loader.cancel();
+    QVERIFY(!loader.busy());
+    QTest::qWait(300);
+    QCOMPARE(failed.count(), 1);
+  }
+
   // The designer reads and writes the built-in model where mensura-cli does: one build for both.
   void sharesTheBuiltInModelWithTheCli() {
     ModelLoader loader;
@@ -94,5 +134,5 @@ private slots:
   }
 };
 
-QTEST_APPLESS_MAIN(ModelLoaderTest)
+QTEST_GUILESS_MAIN(ModelLoaderTest)
 #include "ModelLoaderTest.moc"
