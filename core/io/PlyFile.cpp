@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace mensura {
@@ -31,26 +32,28 @@ std::optional<Type> typeNamed(std::string_view name) {
   return std::nullopt;
 }
 
-std::size_t sizeOf(Type type) {
+// Calls f(std::type_identity<T>{}) with T the C++ type of a PLY scalar type: one switch for
+// the sizes, the kinds and the binary loads below.
+template <class F> decltype(auto) withScalarType(Type type, F&& f) {
   switch (type) {
-  case Type::Int8:
-  case Type::UInt8:
-    return 1;
-  case Type::Int16:
-  case Type::UInt16:
-    return 2;
-  case Type::Int32:
-  case Type::UInt32:
-  case Type::Float32:
-    return 4;
-  case Type::Float64:
-    return 8;
+  case Type::Int8: return f(std::type_identity<std::int8_t>{});
+  case Type::UInt8: return f(std::type_identity<std::uint8_t>{});
+  case Type::Int16: return f(std::type_identity<std::int16_t>{});
+  case Type::UInt16: return f(std::type_identity<std::uint16_t>{});
+  case Type::Int32: return f(std::type_identity<std::int32_t>{});
+  case Type::UInt32: return f(std::type_identity<std::uint32_t>{});
+  case Type::Float32: return f(std::type_identity<float>{});
+  case Type::Float64: break;
   }
-  return 1;
+  return f(std::type_identity<double>{});
+}
+
+std::size_t sizeOf(Type type) {
+  return withScalarType(type, []<class T>(std::type_identity<T>) { return sizeof(T); });
 }
 
 bool isInteger(Type type) {
-  return type != Type::Float32 && type != Type::Float64;
+  return withScalarType(type, []<class T>(std::type_identity<T>) { return std::is_integral_v<T>; });
 }
 
 struct Property {
@@ -276,44 +279,18 @@ template <class T> T load(const char* p, bool swap) {
 }
 
 double loadNumber(const char* p, Type type, bool swap) {
-  switch (type) {
-  case Type::Int8:
-    return load<std::int8_t>(p, swap);
-  case Type::UInt8:
-    return load<std::uint8_t>(p, swap);
-  case Type::Int16:
-    return load<std::int16_t>(p, swap);
-  case Type::UInt16:
-    return load<std::uint16_t>(p, swap);
-  case Type::Int32:
-    return load<std::int32_t>(p, swap);
-  case Type::UInt32:
-    return load<std::uint32_t>(p, swap);
-  case Type::Float32:
-    return load<float>(p, swap);
-  case Type::Float64:
-    return load<double>(p, swap);
-  }
-  return 0.0;
+  return withScalarType(type, [&]<class T>(std::type_identity<T>) -> double {
+    return static_cast<double>(load<T>(p, swap));
+  });
 }
 
 std::int64_t loadInteger(const char* p, Type type, bool swap) {
-  switch (type) {
-  case Type::Int8:
-    return load<std::int8_t>(p, swap);
-  case Type::UInt8:
-    return load<std::uint8_t>(p, swap);
-  case Type::Int16:
-    return load<std::int16_t>(p, swap);
-  case Type::UInt16:
-    return load<std::uint16_t>(p, swap);
-  case Type::Int32:
-    return load<std::int32_t>(p, swap);
-  case Type::UInt32:
-    return load<std::uint32_t>(p, swap);
-  default:
-    return 0; // float types are refused in the header
-  }
+  return withScalarType(type, [&]<class T>(std::type_identity<T>) -> std::int64_t {
+    if constexpr (std::is_integral_v<T>)
+      return load<T>(p, swap);
+    else
+      return 0; // float types are refused in the header
+  });
 }
 
 class BinaryReader {
