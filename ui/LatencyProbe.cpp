@@ -1,5 +1,6 @@
 #include "ui/LatencyProbe.h"
 
+#include "core/common/SampleQuantile.h"
 #include "ui/BodyView.h"
 #include "ui/DesignSession.h"
 #include "ui/MeasurementPanel.h"
@@ -13,12 +14,7 @@
 namespace mensura::ui {
 
 namespace {
-double median(std::vector<double> v) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+double median(std::vector<double> v) { return sampleMedian(std::move(v), -1.0); } // -1: none
 double maximum(const std::vector<double>& v) {
   return v.empty() ? -1 : *std::max_element(v.begin(), v.end());
 }

@@ -11,6 +11,7 @@
 #include "CommandLine.h"
 #include "PredictionOptions.h"
 
+#include "core/common/SampleQuantile.h"
 #include "core/common/ThreadCpuTime.h"
 #include "core/fit/PredictionParameterTable.h"
 #include "core/fit/Predictor.h"
@@ -110,12 +111,6 @@ struct Medians {
   int it1 = 0, it2 = 0;
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 Medians timePredictions(const Predictor& predictor, const Case& c, int given, int repeats,
                         const PredictionParameters& p) {
   std::vector<double> fa, s1, s2, total, cpu, it1, it2;
@@ -139,8 +134,8 @@ Medians timePredictions(const Predictor& predictor, const Case& c, int given, in
     it1.push_back(res.stage1.iterations);
     it2.push_back(res.stage2.iterations);
   }
-  return {median(fa),    median(s1),       median(s2),      median(total),
-          median(cpu),   int(median(it1)), int(median(it2))};
+  return {sampleMedian(fa),  sampleMedian(s1),       sampleMedian(s2),      sampleMedian(total),
+          sampleMedian(cpu), int(sampleMedian(it1)), int(sampleMedian(it2))};
 }
 
 // Accuracy (issue 4): train on all but the first `heldOut` subjects of a set, measure those

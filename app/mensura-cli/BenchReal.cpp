@@ -9,6 +9,7 @@
 #include "ProgressLine.h"
 
 #include "core/common/ParallelFor.h"
+#include "core/common/SampleQuantile.h"
 #include "core/fit/Predictor.h"
 #include "core/io/AtomicFile.h"
 #include "core/io/CsvTable.h"
@@ -58,11 +59,7 @@ struct Outcome {
   bool broken = false;
 };
 
-double quantile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::size_t(std::lround(p * double(v.size() - 1)))];
-}
+double quantile(std::vector<double> v, double p) { return sampleQuantile(std::move(v), p, 0.0); }
 
 Outcome run(const Case& c, const PredictionParameters& parameters) {
   const PredictionResult r = c.predictor->predict(c.targets, parameters);

@@ -2,6 +2,8 @@
 // Timing for `mensura-cli bench`: run a piece of work repeatedly and report the median, which
 // is robust against the other core being busy. Benchmarks, not unit tests, measure speed.
 
+#include "core/common/SampleQuantile.h"
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -27,10 +29,8 @@ inline Timing timeRepeated(int repeats, const std::function<void()>& work) {
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                      .count());
   }
-  std::sort(ms.begin(), ms.end());
-  const std::size_t n = ms.size();
-  const double median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-  return {median, ms.front(), ms.back(), repeats};
+  const auto [least, most] = std::minmax_element(ms.begin(), ms.end());
+  return {sampleMedian(ms), *least, *most, repeats};
 }
 
 } // namespace mensura::cli
