@@ -2,6 +2,7 @@
 add_executable(mensura-cli
   main.cpp
   CommandLine.cpp
+  CommonOptions.cpp
   MeshInput.cpp
   PredictionOptions.cpp
   MeasureCommand.cpp

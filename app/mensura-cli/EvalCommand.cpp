@@ -3,6 +3,7 @@
 // and our full pipeline; a JSON report, Markdown tables and, with a display, VTK charts and the
 // small-training-set picture strip.
 #include "CommandLine.h"
+#include "CommonOptions.h"
 #include "ProgressLine.h"
 #include "Subcommands.h"
 
@@ -29,13 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace mensura::eval;
-
-std::uint64_t parseSeed(const CommandLine& cl) {
-  const double seed = cl.number("seed");
-  if (seed < 0 || seed > 9.0e15 || seed != static_cast<double>(static_cast<long long>(seed)))
-    throw UsageError("--seed must be a whole number from 0 to 9e15");
-  return static_cast<std::uint64_t>(seed);
-}
 
 int nonNegative(const CommandLine& cl, const std::string& name) {
   const int v = cl.integer(name);
@@ -96,7 +90,7 @@ int runEval(int argc, char** argv) {
   options.heldOutSubjects = nonNegative(cl, "holdout");
   options.samples = cl.integer("samples");
   if (options.samples < 1) throw UsageError("--samples must be at least 1");
-  options.seed = parseSeed(cl);
+  options.seed = seedOption(cl);
   options.threads = cl.integer("threads", 0, maxThreads);
   options.ansurFolder = cl.text("ansur");
   options.sgplvm.latentDimensions = cl.integer("latent");

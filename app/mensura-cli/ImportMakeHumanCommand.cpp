@@ -2,6 +2,7 @@
 // (base.obj + targets), with adults sampled per sex, and optionally a report comparing the
 // population's measurements with ANSUR II.
 #include "CommandLine.h"
+#include "CommonOptions.h"
 #include "ProgressLine.h"
 #include "Subcommands.h"
 
@@ -68,17 +69,9 @@ int runImportMakeHuman(int argc, char** argv) {
   const std::filesystem::path out = cl.required("out");
   // A set of more subjects could not be loaded again (Limits::maxSubjects).
   options.subjects = cl.integer("subjects", 1, static_cast<int>(defaultLimits.maxSubjects));
-  const double seed = cl.number("seed");
-  if (seed < 0 || seed > 9.0e15 || seed != static_cast<double>(static_cast<long long>(seed)))
-    throw UsageError("--seed must be a whole number from 0 to 9e15");
-  options.seed = static_cast<std::uint64_t>(seed);
-  const std::string sex = cl.text("sex");
-  if (sex == "male")
-    options.sex = Sex::Male;
-  else if (sex == "female")
-    options.sex = Sex::Female;
-  else if (sex != "mixed")
-    throw UsageError("--sex must be mixed, male or female, not '" + sex + "'");
+  options.seed = seedOption(cl);
+  if (const synth::SexMix sex = sexOption(cl); sex != synth::SexMix::Mixed)
+    options.sex = sex == synth::SexMix::Male ? Sex::Male : Sex::Female;
   options.detailModifiers = !cl.given("no-detail");
   TrainingSetWriteOptions writeOptions;
   const std::string format = cl.text("format");

@@ -6,6 +6,7 @@
 // analysis, after stage 1 and at the end, the final absolute error; the time and iterations of
 // each stage and the Mahalanobis distance of the result's projection onto the PCA space.
 #include "CommandLine.h"
+#include "CommonOptions.h"
 #include "ExportFlags.h"
 #include "PredictionOptions.h"
 #include "ProgressLine.h"
@@ -161,11 +162,7 @@ void printSummary(const Model& model, const PredictionParameters& p, const Predi
 class ModelChoice {
 public:
   explicit ModelChoice(const CommandLine& cl) : quiet_(cl.given("quiet")) {
-    if (cl.given("sex")) {
-      const auto sex = sexMixFromString(cl.text("sex"));
-      if (!sex) throw UsageError("--sex must be female, male or mixed, not '" + cl.text("sex") + "'");
-      sexOption_ = *sex;
-    }
+    if (cl.given("sex")) sexOption_ = sexOption(cl);
     if (cl.given("model")) given_ = std::make_shared<const Model>(readModel(cl.text("model")));
   }
 

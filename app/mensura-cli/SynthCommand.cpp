@@ -2,6 +2,7 @@
 // deformed to subjects whose measurements are sampled from ANSUR II per sex; optionally a
 // report comparing the measured population with ANSUR II.
 #include "CommandLine.h"
+#include "CommonOptions.h"
 #include "ProgressLine.h"
 #include "Subcommands.h"
 
@@ -38,17 +39,8 @@ int runSynth(int argc, char** argv) {
   const std::filesystem::path out = cl.required("out");
   // A set of more subjects could not be loaded again (Limits::maxSubjects).
   options.subjects = cl.integer("subjects", 1, static_cast<int>(defaultLimits.maxSubjects));
-  const double seed = cl.number("seed");
-  if (seed < 0 || seed > 9.0e15 || seed != static_cast<double>(static_cast<long long>(seed)))
-    throw UsageError("--seed must be a whole number from 0 to 9e15");
-  options.seed = static_cast<std::uint64_t>(seed);
-  const std::string sex = cl.text("sex");
-  if (sex == "male")
-    options.sex = synth::SexMix::Male;
-  else if (sex == "female")
-    options.sex = synth::SexMix::Female;
-  else if (sex != "mixed")
-    throw UsageError("--sex must be mixed, male or female, not '" + sex + "'");
+  options.seed = seedOption(cl);
+  options.sex = sexOption(cl);
   const std::string resolution = cl.text("resolution");
   if (resolution == "low")
     options.resolution = synth::Resolution::Low;

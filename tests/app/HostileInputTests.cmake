@@ -197,3 +197,20 @@ mensura_cli_test(bench-parameter-limit WILL_FAIL EXIT 2
 mensura_cli_test(eval-method-vocabulary WILL_FAIL EXIT 2
   ARGS eval --set ${sets}/cylinders --methods fa,gradient
   REGEXP "method 'gradient' is not sgplvm, fa, pca or full")
+
+# ---- --seed and --sex, one reading for every command (app/mensura-cli/CommonOptions) -------------
+mensura_cli_test(synth-sex-vocabulary WILL_FAIL EXIT 2
+  ARGS synth --out ${W}/synth-robot --sex robot
+  REGEXP "--sex must be female, male or mixed, not 'robot'" ABSENT ${W}/synth-robot)
+mensura_cli_test(import-makehuman-sex-vocabulary WILL_FAIL EXIT 2
+  ARGS import-makehuman --data ${W}/nowhere --out ${W}/mh-robot --sex Male
+  REGEXP "--sex must be female, male or mixed, not 'Male'")
+mensura_cli_test(synth-seed-limit WILL_FAIL EXIT 2
+  ARGS synth --out ${W}/synth-seed --seed 1.5
+  REGEXP "--seed must be a whole number from 0 to 9e15" ABSENT ${W}/synth-seed)
+mensura_cli_test(import-makehuman-seed-limit WILL_FAIL EXIT 2
+  ARGS import-makehuman --data ${W}/nowhere --out ${W}/mh-seed --seed 1e16
+  REGEXP "--seed must be a whole number from 0 to 9e15")
+mensura_cli_test(eval-seed-limit WILL_FAIL EXIT 2
+  ARGS eval --set ${sets}/cylinders --seed -1
+  REGEXP "--seed must be a whole number from 0 to 9e15")
