@@ -4,6 +4,8 @@
 
 #include "../model/ToyPopulation.h"
 #include "core/measure/Measurer.h"
+#include "tests/support/CentralDifference.h"
+#include "tests/support/SeededNoise.h"
 
 #include <functional>
 #include <random>
@@ -28,12 +30,7 @@ inline MeasuredToy measuredToy(int approxVertices = 1200, unsigned seed = 3) {
 
 // Seeded N(0, 2 mm) displacements of `rows` vertices.
 inline Vertices randomDisplacement(Eigen::Index rows, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal(0.0, 2.0);
-  Vertices d(rows, 3);
-  for (Eigen::Index i = 0; i < d.size(); ++i)
-    d.data()[i] = normal(rng);
-  return d;
+  return seededNoise(rows, std::normal_distribution<double>(0.0, 2.0), seed);
 }
 
 // Central difference of f along every coordinate of x (rows x 3), step h.
@@ -41,15 +38,8 @@ inline Vertices numericGradient(const std::function<double(const Vertices&)>& f,
                                 double h) {
   Vertices g(x.rows(), 3);
   for (Eigen::Index i = 0; i < x.rows(); ++i)
-    for (int c = 0; c < 3; ++c) {
-      const double keep = x(i, c);
-      x(i, c) = keep + h;
-      const double up = f(x);
-      x(i, c) = keep - h;
-      const double down = f(x);
-      x(i, c) = keep;
-      g(i, c) = (up - down) / (2 * h);
-    }
+    for (int c = 0; c < 3; ++c)
+      g(i, c) = centralDifference(f, x, i, c, h);
   return g;
 }
 

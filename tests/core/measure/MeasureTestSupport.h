@@ -4,6 +4,8 @@
 #include "core/measure/Linearisation.h"
 #include "core/mesh/MeshTopology.h"
 #include "core/mesh/TriangleMesh.h"
+#include "tests/support/CentralDifference.h"
+#include "tests/support/SeededNoise.h"
 
 #include <QtTest>
 
@@ -17,12 +19,8 @@ namespace mensura::test {
 // seed so that failures reproduce. Breaks the ties of analytic shapes (equal paths, collinear
 // slice points) so that combinatorics are locally constant.
 inline Vertices perturbed(const Vertices& vertices, double amplitude, unsigned seed = 7) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> noise(-amplitude, amplitude);
-  Vertices out = vertices;
-  for (Eigen::Index i = 0; i < out.size(); ++i)
-    out.data()[i] += noise(rng);
-  return out;
+  const std::uniform_real_distribution<double> noise(-amplitude, amplitude);
+  return vertices + seededNoise(vertices.rows(), noise, seed);
 }
 
 // Compares `analytic` with central differences of `f` on the vertices it names, their
@@ -53,13 +51,7 @@ inline void compareWithFiniteDifferences(const std::function<double(const Vertic
   Vertices x = at;
   for (const int v : check)
     for (int c = 0; c < 3; ++c) {
-      const double original = x(v, c);
-      x(v, c) = original + step;
-      const double up = f(x);
-      x(v, c) = original - step;
-      const double down = f(x);
-      x(v, c) = original;
-      const double fd = (up - down) / (2 * step);
+      const double fd = centralDifference(f, x, v, c, step);
       const double an = expected.count(v) ? expected[v][c] : 0.0;
       errorSquared += (fd - an) * (fd - an);
       normSquared += an * an;
