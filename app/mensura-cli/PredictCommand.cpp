@@ -13,6 +13,7 @@
 #include "Subcommands.h"
 
 #include "core/common/InputError.h"
+#include "core/common/ParallelFor.h"
 #include "core/fit/PredictionParameterTable.h"
 #include "core/fit/Predictor.h"
 #include "core/io/CsvTable.h"
@@ -29,12 +30,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <system_error>
-#include <thread>
 
 namespace mensura::cli {
 namespace {
@@ -301,46 +300,31 @@ int predictAll(const CommandLine& cl, ModelChoice& models, const PredictionParam
   for (const auto& model : rowModels)
     if (!predictors.contains(model.get())) predictors.emplace(model.get(), Predictor(model, false));
   std::vector<JsonValue> reports(rows);
-  std::vector<std::exception_ptr> failures(rows);
-  std::atomic<std::size_t> next{0}, done{0}, written{0};
+  std::atomic<std::size_t> written{0};
   ProgressLine progress(cl.given("quiet"));
-  const auto work = [&] {
-    for (std::size_t row = next++; row < rows; row = next++) {
-      try {
-        const Model& model = *rowModels[row];
-        const PredictionResult r = predictors.at(&model).predict(targets[row], p);
-        exportMesh(dir / files[row], {r.vertices, model.faces}, axesOf(model), exporting);
-        ++written;
-        reports[row] = reportOf(model, p, r, table.source() + " row " + std::to_string(row + 1));
-        reports[row].set("mesh", (dir / files[row]).string());
-      } catch (...) {
-        failures[row] = std::current_exception();
-      }
-      progress.update("bodies", long(++done), long(rows));
-    }
+  const auto predictRow = [&](int i) {
+    const auto row = std::size_t(i);
+    const Model& model = *rowModels[row];
+    const PredictionResult r = predictors.at(&model).predict(targets[row], p);
+    exportMesh(dir / files[row], {r.vertices, model.faces}, axesOf(model), exporting);
+    ++written;
+    reports[row] = reportOf(model, p, r, table.source() + " row " + std::to_string(row + 1));
+    reports[row].set("mesh", (dir / files[row]).string());
   };
-  const int threads =
-      threadsAsked > 0 ? threadsAsked : int(std::max(1u, std::thread::hardware_concurrency()));
-  {
-    std::vector<std::jthread> pool;
-    const std::size_t workers = std::min<std::size_t>(std::size_t(threads), std::max<std::size_t>(rows, 1));
-    for (std::size_t t = 0; t < workers; ++t) {
-      try {
-        pool.emplace_back(work);
-      } catch (const std::system_error& e) {
-        if (pool.empty()) throw InputError("predict", std::string("cannot start a thread: ") + e.what());
-        break; // the OS gives no more: go on with those that run
-      }
-    }
+  try {
+    // Every row is tried, so that one bad row still leaves the others' bodies.
+    ParallelOptions parallel;
+    parallel.threads = threadsAsked;
+    parallel.progress = [&](int done, int total) { progress.update("bodies", done, total); };
+    parallelFor(int(rows), predictRow, parallel);
+  } catch (...) {
+    progress.clear();
+    if (written > 0)
+      std::fprintf(stderr, "mensura-cli predict: %zu of %zu bodies were written to %s\n",
+                   written.load(), rows, dir.string().c_str());
+    throw;
   }
   progress.clear();
-  for (const std::exception_ptr& f : failures)
-    if (f) {
-      if (written > 0)
-        std::fprintf(stderr, "mensura-cli predict: %zu of %zu bodies were written to %s\n",
-                     written.load(), rows, dir.string().c_str());
-      std::rethrow_exception(f);
-    }
   if (cl.given("report")) writeJsonFile(cl.text("report"), JsonValue(JsonValue::Array(reports)));
   if (!cl.given("quiet"))
     std::printf("wrote %zu bodies to %s\n", written.load(), dir.string().c_str());

@@ -1,6 +1,7 @@
 #include "core/io/TrainingSetFile.h"
 
 #include "core/common/InputError.h"
+#include "core/common/ParallelFor.h"
 #include "core/io/AtomicFolder.h"
 #include "core/io/Json.h"
 #include "core/io/TemporaryPath.h"
@@ -9,13 +10,9 @@
 #include "core/measure/Measurer.h"
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
 #include <exception>
-#include <mutex>
 #include <set>
 #include <stdexcept>
-#include <thread>
 
 #include <sys/stat.h>
 
@@ -24,103 +21,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// ---------------------------------------------------------------------------------------------
-// Running one task per subject over the cores.
-
-// Runs task(i) for i in [0, count) on up to `threads` threads (0: one per core). Progress is
-// reported on the calling thread. When tasks fail, the exception of the lowest index is
-// rethrown, so the error does not depend on timing; tasks after a failure are skipped.
-void parallelFor(int count, int threads, const std::function<void(int)>& task,
-                 const LoadProgress& progress, const CancellationToken& cancel) {
-  if (count <= 0) {
-    if (progress) progress(0, 0);
-    return;
-  }
-  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int workers = std::clamp(threads > 0 ? threads : hardware, 1, count);
-
-  std::atomic<int> next{0};
-  std::atomic<int> firstFailure{count};
-  std::atomic<bool> stop{false};
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(count));
-  std::mutex mutex;
-  std::condition_variable changed;
-  int done = 0;
-  int running = workers;
-
-  const auto work = [&] {
-    for (;;) {
-      const int i = next.fetch_add(1);
-      if (i >= count || i > firstFailure.load() || stop.load() || cancel.isCancelled()) break;
-      try {
-        task(i);
-      } catch (...) {
-        errors[static_cast<std::size_t>(i)] = std::current_exception();
-        int expected = firstFailure.load();
-        while (i < expected && !firstFailure.compare_exchange_weak(expected, i)) {
-        }
-      }
-      {
-        const std::lock_guard lock(mutex);
-        ++done;
-      }
-      changed.notify_one();
-    }
-    {
-      const std::lock_guard lock(mutex);
-      --running;
-    }
-    changed.notify_one();
-  };
-
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(workers));
-  const auto joinAll = [&] {
-    for (std::thread& t : pool)
-      t.join();
-  };
-  try {
-    for (int t = 0; t < workers; ++t)
-      pool.emplace_back(work);
-  } catch (...) { // the OS refused a thread: stop the ones that started
-    stop = true;
-    {
-      const std::lock_guard lock(mutex);
-      running -= workers - static_cast<int>(pool.size());
-    }
-    joinAll();
-    throw;
-  }
-
-  std::exception_ptr progressError;
-  {
-    std::unique_lock lock(mutex);
-    int reported = -1;
-    for (;;) {
-      changed.wait(lock, [&] { return running == 0 || done != reported; });
-      if (done != reported) {
-        reported = done;
-        if (progress && !progressError) {
-          lock.unlock();
-          try {
-            progress(reported, count);
-          } catch (...) {
-            progressError = std::current_exception();
-            stop = true;
-          }
-          lock.lock();
-        }
-        continue;
-      }
-      if (running == 0) break;
-    }
-  }
-  joinAll();
-
-  if (progressError) std::rethrow_exception(progressError);
-  const int failed = firstFailure.load();
-  if (failed < count) std::rethrow_exception(errors[static_cast<std::size_t>(failed)]);
-  if (cancel.isCancelled()) throw Cancelled();
+// Runs task(i) for every subject i on the cores, progress reported on the calling thread;
+// tasks after a failure are skipped, and the lowest failing subject's error is rethrown.
+void forEachSubject(int count, int threads, const std::function<void(int)>& task,
+                    const LoadProgress& progress, const CancellationToken& cancel) {
+  ParallelOptions options;
+  options.threads = threads;
+  options.progress = progress;
+  options.cancel = cancel;
+  options.skipAfterFailure = true;
+  parallelFor(count, task, options);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -351,7 +261,7 @@ TrainingSet loadTrainingSet(const fs::path& dirOrManifest, const TrainingSetLoad
   subjectOptions.validatedFaces = &set.templateMesh.faces;
 
   set.subjects.resize(entries.size());
-  parallelFor(
+  forEachSubject(
       static_cast<int>(entries.size()), options.threads,
       [&](int i) {
         const TrainingSetManifest::Subject& entry = entries[static_cast<std::size_t>(i)];
@@ -457,7 +367,7 @@ void writeTrainingSet(const fs::path& dir, const TrainingSet& set,
   std::vector<std::string> files;
   for (const TrainingSubject& s : set.subjects)
     files.push_back("subjects/" + names.add(s.id) + extension);
-  parallelFor(
+  forEachSubject(
       static_cast<int>(set.subjects.size()), options.threads,
       [&](int i) {
         const TrainingSubject& subject = set.subjects[static_cast<std::size_t>(i)];

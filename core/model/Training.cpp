@@ -1,6 +1,7 @@
 #include "core/model/Training.h"
 
 #include "core/common/InputError.h"
+#include "core/common/ParallelFor.h"
 #include "core/measure/Measurer.h"
 #include "core/mesh/MeshTopology.h"
 #include "core/model/FeatureAnalysis.h"
@@ -9,10 +10,7 @@
 #include "core/model/ShapeSpace.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <thread>
 #include <vector>
 
 namespace mensura {
@@ -49,37 +47,23 @@ void measureSubjects(const TrainingSet& set, const Measurer& measurer,
   measurements.resize(n, measurer.count());
   roughness.resize(n);
   std::vector<Eigen::VectorXd> bends(static_cast<std::size_t>(n));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
-  std::atomic<int> next{0}, done{0};
-  const auto work = [&](bool reports) {
-    for (int i = next++; i < n; i = next++) {
-      try {
-        cancel.throwIfCancelled();
+  ParallelOptions parallel;
+  parallel.threads = threads;
+  parallel.cancel = cancel;
+  parallel.skipAfterFailure = true;
+  if (progress) parallel.progress = [&](int done, int total) { progress("measuring", done, total); };
+  parallelFor(
+      n,
+      [&](int i) {
         const Vertices& v = set.subjects[static_cast<std::size_t>(i)].vertices;
         measurements.row(i) = measurer.measureAll(v).transpose();
         bends[std::size_t(i)] = umbrellaMagnitudes(topology, v);
         roughness(i) = bends[std::size_t(i)].squaredNorm();
-      } catch (...) {
-        errors[static_cast<std::size_t>(i)] = std::current_exception();
-      }
-      // The last subject is reported once, after the workers have joined.
-      const int finished = ++done;
-      if (reports && progress && finished < n) progress("measuring", finished, n);
-    }
-  };
-  const int count = std::clamp(threads > 0 ? threads : int(std::thread::hardware_concurrency()), 1,
-                               std::max(n, 1));
-  std::vector<std::jthread> workers;
-  for (int t = 1; t < count; ++t)
-    workers.emplace_back(work, false);
-  work(true);
-  workers.clear(); // joins
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+      },
+      parallel);
   Eigen::VectorXd largest = Eigen::VectorXd::Zero(topology.vertexCount());
   for (const Eigen::VectorXd& b : bends) largest = largest.cwiseMax(b);
   bend = largest.cast<float>();
-  if (progress) progress("measuring", n, n);
 }
 
 // "female" or "male" when every subject's metadata says so, "mixed" when both occur, "" when
