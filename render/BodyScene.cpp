@@ -221,7 +221,7 @@ double BodyScene::setColourMap(const Eigen::VectorXd& valuesMm, const std::strin
                                 " values for " + std::to_string(vertices_.rows()) + " vertices");
   Eigen::VectorXd values = valuesMm;
   nonFinite_ = markNonFinite(values);
-  const double scale = perMillimetre(unit);
+  const double scale = 1.0 / millimetresPer(unit);
   colourRange_ = rangeMm > 0 && std::isfinite(rangeMm)
                      ? rangeMm
                      : niceNumberAbove(symmetricRange(values, 0.5) * scale) / scale;

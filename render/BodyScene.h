@@ -12,7 +12,7 @@
 #include "render/CameraViews.h"
 #include "render/ColorMaps.h"
 #include "render/MeasurementOverlay.h"
-#include "render/Unit.h"
+#include "core/common/LengthUnit.h"
 
 #include <vtkSmartPointer.h>
 

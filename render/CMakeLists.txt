@@ -8,7 +8,6 @@ add_library(mensura_render STATIC
   MeasurementOverlay.cpp
   Snapshot.cpp
   SurfaceDifference.cpp
-  Unit.cpp
   Charts.cpp PictureStrip.cpp
 )
 target_include_directories(mensura_render PUBLIC "${PROJECT_SOURCE_DIR}")

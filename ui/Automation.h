@@ -7,7 +7,7 @@
 // asks the application to exit.
 
 #include "render/CameraViews.h"
-#include "render/Unit.h"
+#include "core/common/LengthUnit.h"
 #include "ui/BodyView.h"
 #include "ui/ModelLoader.h"
 
@@ -31,7 +31,7 @@ struct StartupOptions {
   std::optional<ColourMap> colourMap;
   std::optional<bool> overlays;
   std::optional<render::View> view;
-  std::optional<render::LengthUnit> unit;
+  std::optional<LengthUnit> unit;
   bool noCache = false;
   std::optional<synth::SexMix> sex; // the built-in population's; unset: remembered, else both
   int latencyRuns = 0; // > 0: measure slider-to-frame latency this often, print, exit

@@ -22,7 +22,7 @@ JsonValue designToJson(const Design& design) {
   root.set("format", designFormatId);
   root.set("version", designFormatVersion);
   root.set("model", design.model);
-  root.set("unit", render::symbol(design.unit));
+  root.set("unit", symbol(design.unit));
   root.set("parameters", predictionParametersToJson(design.parameters, designParameters));
   JsonValue targets = JsonValue::object();
   for (const auto& [name, value] : design.targets)
@@ -43,7 +43,7 @@ Design designFromJson(const JsonDocument& document) {
   Design design;
   if (const auto model = root.find("model")) design.model = model->asString();
   if (const auto unit = root.find("unit"))
-    design.unit = *render::lengthUnitFromString(unit->asOneOf({"mm", "cm", "in"}));
+    design.unit = *lengthUnitFromString(unit->asOneOf({"mm", "cm", "in"}));
   if (const auto p = root.find("parameters"))
     readPredictionParameters(*p, designParameters, design.parameters);
   if (const auto targets = root.find("targets")) {

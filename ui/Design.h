@@ -9,7 +9,7 @@
 
 #include "core/fit/Prediction.h"
 #include "core/fit/PredictionParameterTable.h" // the method names, for the users of designs
-#include "render/Unit.h"
+#include "core/common/LengthUnit.h"
 
 #include <filesystem>
 #include <map>
@@ -29,7 +29,7 @@ struct Design {
   std::string model;                     // name of the model it was made with (informative)
   std::map<std::string, double> targets; // pinned measurement name -> target in mm
   PredictionParameters parameters;
-  render::LengthUnit unit = render::LengthUnit::Centimetre;
+  LengthUnit unit = LengthUnit::Centimetre;
 
   friend bool operator==(const Design&, const Design&);
 };

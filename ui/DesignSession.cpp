@@ -72,10 +72,10 @@ private:
 
 } // namespace
 
-QString formatLength(double mm, render::LengthUnit unit, bool withUnit) {
+QString formatLength(double mm, LengthUnit unit, bool withUnit) {
   const QString number =
-      QString::number(render::fromMillimetres(mm, unit), 'f', render::displayDecimals(unit));
-  return withUnit ? number + " " + render::symbol(unit) : number;
+      QString::number(fromMillimetres(mm, unit), 'f', displayDecimals(unit));
+  return withUnit ? number + " " + symbol(unit) : number;
 }
 
 MeasurementRange sliderRange(const Model& model, int i) {
@@ -272,7 +272,7 @@ Design DesignSession::design() const {
   return d;
 }
 
-void DesignSession::setUnit(render::LengthUnit unit) {
+void DesignSession::setUnit(LengthUnit unit) {
   if (unit == unit_) return;
   unit_ = unit;
   emit unitChanged();

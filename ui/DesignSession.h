@@ -99,8 +99,8 @@ public:
   double typicalityPercentile(const Eigen::VectorXd& measurements) const;
 
   // Display unit (a view setting: not undoable, remembered by the main window).
-  render::LengthUnit unit() const { return unit_; }
-  void setUnit(render::LengthUnit unit);
+  LengthUnit unit() const { return unit_; }
+  void setUnit(LengthUnit unit);
 
   // What the worker returned. shape(): the newest shape shown; result(): the newest final one.
   std::shared_ptr<const Vertices> shape() const { return shape_; }
@@ -153,7 +153,7 @@ private:
   AnsurGroup populationSex_ = AnsurGroup::Mixed;
   Targets targets_;
   PredictionParameters parameters_;
-  render::LengthUnit unit_ = render::LengthUnit::Centimetre;
+  LengthUnit unit_ = LengthUnit::Centimetre;
   QUndoStack undo_;
   PredictionWorker worker_;
 
@@ -167,6 +167,6 @@ private:
 };
 
 // "Chest circumference to 98.0 cm" and the like, for undo texts and the status bar.
-QString formatLength(double mm, render::LengthUnit unit, bool withUnit = true);
+QString formatLength(double mm, LengthUnit unit, bool withUnit = true);
 
 } // namespace mensura::ui

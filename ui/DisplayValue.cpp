@@ -4,13 +4,13 @@
 
 namespace mensura::ui {
 
-DisplayScale displayScale(const MeasurementDefinition& measurement, render::LengthUnit unit) {
+DisplayScale displayScale(const MeasurementDefinition& measurement, LengthUnit unit) {
   (void)measurement; // every measurement is a length so far
-  return {render::perMillimetre(unit), render::symbol(unit), render::displayDecimals(unit)};
+  return {1.0 / millimetresPer(unit), symbol(unit), displayDecimals(unit)};
 }
 
 QString formatValue(const MeasurementDefinition& measurement, double stored,
-                    render::LengthUnit unit, bool withUnit) {
+                    LengthUnit unit, bool withUnit) {
   const DisplayScale s = displayScale(measurement, unit);
   const QString number = QString::number(stored * s.perStored, 'f', s.decimals);
   return withUnit ? number + " " + s.symbol : number;
@@ -23,7 +23,7 @@ QString formatSigned(double value, int decimals) {
 }
 
 QString formatSignedValue(const MeasurementDefinition& measurement, double stored,
-                          render::LengthUnit unit, int extraDecimals, bool withUnit) {
+                          LengthUnit unit, int extraDecimals, bool withUnit) {
   const DisplayScale s = displayScale(measurement, unit);
   const QString number = formatSigned(stored * s.perStored, s.decimals + extraDecimals);
   return withUnit ? number + " " + s.symbol : number;

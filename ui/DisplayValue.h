@@ -4,7 +4,7 @@
 // to zero is shown as 0. (Per measurement, so that a body weight can be shown in kg or lb.)
 
 #include "core/measure/MeasurementDefinition.h"
-#include "render/Unit.h"
+#include "core/common/LengthUnit.h"
 
 #include <QString>
 
@@ -16,14 +16,14 @@ struct DisplayScale {
   int decimals = 1;
 };
 
-DisplayScale displayScale(const MeasurementDefinition& measurement, render::LengthUnit unit);
+DisplayScale displayScale(const MeasurementDefinition& measurement, LengthUnit unit);
 
 // "98.0 cm" (withUnit false: "98.0").
 QString formatValue(const MeasurementDefinition& measurement, double stored,
-                    render::LengthUnit unit, bool withUnit = true);
+                    LengthUnit unit, bool withUnit = true);
 // An error or difference: "+1.2 cm", "-0.3 cm", "0.0 cm"; extraDecimals beyond the scale's.
 QString formatSignedValue(const MeasurementDefinition& measurement, double stored,
-                          render::LengthUnit unit, int extraDecimals = 0, bool withUnit = true);
+                          LengthUnit unit, int extraDecimals = 0, bool withUnit = true);
 // A number with a sign and `decimals` decimals, "0" for what rounds to zero.
 QString formatSigned(double value, int decimals);
 

@@ -60,8 +60,8 @@ int ErrorTable::rowOf(int index) const {
 }
 
 void ErrorTable::refresh() {
-  const render::LengthUnit unit = session_.unit();
-  const QString u = render::symbol(unit);
+  const LengthUnit unit = session_.unit();
+  const QString u = symbol(unit);
   // Two-line headers keep the number columns narrow, so the names are readable in the dock.
   setHorizontalHeaderLabels({tr("Measurement"), tr("Target\n(%1)").arg(u),
                              tr("Achieved\n(%1)").arg(u), tr("Error\n(%1)").arg(u),

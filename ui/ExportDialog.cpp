@@ -51,9 +51,9 @@ ExportDialog::ExportDialog(QWidget* parent, bool coloursShown, bool wantColours,
 
   unit_ = new QComboBox(this);
   for (const auto& [unit, text] :
-       {std::pair{ExportUnit::Millimetre, tr("millimetres (mm)")},
-        std::pair{ExportUnit::Centimetre, tr("centimetres (cm)")},
-        std::pair{ExportUnit::Metre, tr("metres (m)")}, std::pair{ExportUnit::Inch, tr("inches (in)")}})
+       {std::pair{LengthUnit::Millimetre, tr("millimetres (mm)")},
+        std::pair{LengthUnit::Centimetre, tr("centimetres (cm)")},
+        std::pair{LengthUnit::Metre, tr("metres (m)")}, std::pair{LengthUnit::Inch, tr("inches (in)")}})
     unit_->addItem(text, int(unit));
   form->addRow(tr("Unit"), unit_);
 
@@ -109,7 +109,7 @@ void ExportDialog::onFormatChanged() {
     file_->setText(QDir(info.path()).filePath(info.completeBaseName() + "." + extension));
   const bool gltf = isGltf(extension);
   if (gltf) {
-    unit_->setCurrentIndex(unit_->findData(int(ExportUnit::Metre)));
+    unit_->setCurrentIndex(unit_->findData(int(LengthUnit::Metre)));
     up_->setCurrentIndex(up_->findData(int(ExportUp::Y)));
   }
   unit_->setEnabled(!gltf);
@@ -136,13 +136,13 @@ void ExportDialog::setFile(const QString& file) {
   onFormatChanged();
 }
 
-void ExportDialog::setUnit(ExportUnit unit) { unit_->setCurrentIndex(unit_->findData(int(unit))); }
+void ExportDialog::setUnit(LengthUnit unit) { unit_->setCurrentIndex(unit_->findData(int(unit))); }
 void ExportDialog::setUp(ExportUp up) { up_->setCurrentIndex(up_->findData(int(up))); }
 
 ExportChoice ExportDialog::choice() const {
   ExportChoice c;
   c.file = file_->text();
-  c.options.unit = static_cast<ExportUnit>(unit_->currentData().toInt());
+  c.options.unit = static_cast<LengthUnit>(unit_->currentData().toInt());
   c.options.up = static_cast<ExportUp>(up_->currentData().toInt());
   c.options.normals = normals_->isChecked() && normals_->isEnabled();
   c.colours = colours_->isChecked() && colours_->isEnabled();

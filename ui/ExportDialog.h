@@ -36,7 +36,7 @@ public:
 
   ExportChoice choice() const;
   void setFile(const QString& file); // the format follows the extension
-  void setUnit(ExportUnit unit);
+  void setUnit(LengthUnit unit);
   void setUp(ExportUp up);
 
   void accept() override; // remembers the choices

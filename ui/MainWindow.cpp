@@ -122,7 +122,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateStatus();
   });
   connect(&session_, &DesignSession::unitChanged, this, [this] {
-    QSettings().setValue("unit", render::symbol(session_.unit()));
+    QSettings().setValue("unit", symbol(session_.unit()));
     unitBox_->setCurrentIndex(unitBox_->findData(int(session_.unit())));
   });
   connect(&session_, &DesignSession::modelChanged, this, &MainWindow::updateTitle);
@@ -161,12 +161,11 @@ void MainWindow::buildDocks() {
   leftLayout->setContentsMargins(2, 2, 2, 2);
   auto* bar = new QHBoxLayout;
   unitBox_ = new QComboBox(leftContent);
-  for (const render::LengthUnit u :
-       {render::LengthUnit::Millimetre, render::LengthUnit::Centimetre, render::LengthUnit::Inch})
-    unitBox_->addItem(render::symbol(u), int(u));
+  for (const LengthUnit u : tapeUnits)
+    unitBox_->addItem(symbol(u), int(u));
   unitBox_->setToolTip(tr("The unit of the sliders, the table and the colour scale"));
   connect(unitBox_, &QComboBox::currentIndexChanged, this, [this] {
-    session_.setUnit(static_cast<render::LengthUnit>(unitBox_->currentData().toInt()));
+    session_.setUnit(static_cast<LengthUnit>(unitBox_->currentData().toInt()));
   });
   auto* resetAll = new QPushButton(tr("Reset all"), leftContent);
   resetAll->setToolTip(tr("Unpin every measurement (undoable)"));
@@ -356,7 +355,7 @@ void MainWindow::restoreSettings() {
     resizeDocks(right, QList<int>(right.size(), 530), Qt::Horizontal); // the table's names
   }
   if (const auto u =
-          render::lengthUnitFromString(settings.value("unit", "cm").toString().toStdString()))
+          tapeUnitFromString(settings.value("unit", "cm").toString().toStdString()))
     session_.setUnit(*u);
   unitBox_->setCurrentIndex(unitBox_->findData(int(session_.unit())));
   autoFrameAction_->setChecked(settings.value("view/autoFrame", true).toBool());

@@ -29,7 +29,7 @@ const char* defaultKeys[] = {"stature", "chest_circumference", "waist_circumfere
                              "buttock_circumference"};
 } // namespace
 
-ManikinDialog::ManikinDialog(const LoadedModel& model, render::LengthUnit unit, QWidget* parent)
+ManikinDialog::ManikinDialog(const LoadedModel& model, LengthUnit unit, QWidget* parent)
     : QDialog(parent), model_(model), unit_(unit) {
   setWindowTitle(tr("Boundary manikins"));
   setObjectName("manikinDialog");

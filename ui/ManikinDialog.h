@@ -26,7 +26,7 @@ namespace mensura::ui {
 class ManikinDialog : public QDialog {
   Q_OBJECT
 public:
-  ManikinDialog(const LoadedModel& model, render::LengthUnit unit, QWidget* parent = nullptr);
+  ManikinDialog(const LoadedModel& model, LengthUnit unit, QWidget* parent = nullptr);
   ~ManikinDialog() override; // cancels and joins
 
   // What the controls ask for; start() runs it into folder().
@@ -47,7 +47,7 @@ private:
   void finish(std::vector<Manikin> manikins, QString error);
 
   LoadedModel model_;
-  render::LengthUnit unit_;
+  LengthUnit unit_;
   QListWidget* keys_ = nullptr;
   QComboBox* coverage_ = nullptr;
   QComboBox* layout_ = nullptr;

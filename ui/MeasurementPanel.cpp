@@ -164,14 +164,14 @@ void MeasurementRow::onSpin(double value) {
 
 void MeasurementRow::refresh() {
   updating_ = true;
-  const render::LengthUnit unit = session_.unit();
+  const LengthUnit unit = session_.unit();
   const auto& target = session_.targets()[std::size_t(index_)];
   const double value = shownValue();
   const MeasurementDefinition& d = session_.definition(index_);
   const DisplayScale scale = displayScale(d, unit);
   spin_->setDecimals(scale.decimals);
   spin_->setSuffix(" " + scale.symbol);
-  spin_->setSingleStep(unit == render::LengthUnit::Millimetre ? 1.0 : 0.1);
+  spin_->setSingleStep(unit == LengthUnit::Millimetre ? 1.0 : 0.1);
   spin_->setRange(1.0 * scale.perStored, 1e5 * scale.perStored);
   spin_->setValue(value * scale.perStored);
   if (!slider_->isSliderDown()) slider_->setValue(sliderPosition(value));
@@ -222,13 +222,13 @@ void MeasurementRow::refreshPercentile(double value) {
     percentile_->setToolTip(QString());
   } else {
     const double low = *ansurQuantile(group, column, 0), high = *ansurQuantile(group, column, 100);
-    const render::LengthUnit unit = session_.unit();
+    const LengthUnit unit = session_.unit();
     const QString who = group == AnsurGroup::Female ? tr("women")
                         : group == AnsurGroup::Male ? tr("men")
                                                     : tr("women and men");
     // Whole units are enough for the range: it only places the value among people.
     const DisplayScale scale = displayScale(d, unit);
-    const int decimals = unit == render::LengthUnit::Inch ? 1 : 0;
+    const int decimals = unit == LengthUnit::Inch ? 1 : 0;
     const QString range = QString("%1\u2013%2 %3")
                               .arg(low * scale.perStored, 0, 'f', decimals)
                               .arg(high * scale.perStored, 0, 'f', decimals)

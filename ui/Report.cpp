@@ -40,13 +40,13 @@ std::string number(double v, int decimals) {
 }
 } // namespace
 
-std::string reportToCsv(const Report& report, render::LengthUnit unit) {
-  const std::string u = render::symbol(unit);
-  const int d = render::displayDecimals(unit) + 1;
+std::string reportToCsv(const Report& report, LengthUnit unit) {
+  const std::string u = symbol(unit);
+  const int d = displayDecimals(unit) + 1;
   std::string out = "measurement,label,source,target_" + u + ",feature_analysis_" + u + ",stage1_" +
                     u + ",achieved_" + u + ",error_mm,error_percent\n";
   for (const ReportRow& r : report.rows) {
-    const auto in = [&](double mm) { return number(render::fromMillimetres(mm, unit), d); };
+    const auto in = [&](double mm) { return number(fromMillimetres(mm, unit), d); };
     out += csvText(r.name) + "," + csvText(r.label) + "," + (r.inferred ? "inferred" : "set") +
            "," + in(r.target) + "," + in(r.afterFeatureAnalysis) + "," + in(r.afterStage1) + "," +
            in(r.achieved) + "," + number(r.error(), 3) + "," +

@@ -33,7 +33,7 @@ struct Report {
 };
 
 Report makeReport(const Model& model, const PredictionResult& result, const Design& design);
-std::string reportToCsv(const Report& report, render::LengthUnit unit);
+std::string reportToCsv(const Report& report, LengthUnit unit);
 JsonValue reportToJson(const Report& report);
 
 } // namespace mensura::ui

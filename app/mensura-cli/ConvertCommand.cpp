@@ -27,7 +27,7 @@ int runConvert(int argc, char** argv) {
   if (!isWritableMesh(out))
     throw UsageError(std::string("--out must end in ") + writableMeshExtensions + ", not '" +
                      out + "'");
-  const std::optional<ExportUnit> fromUnit = exportUnitFromString(cl.text("from-units"));
+  const std::optional<LengthUnit> fromUnit = lengthUnitFromString(cl.text("from-units"));
   if (!fromUnit)
     throw UsageError("--from-units must be mm, cm, m or in, not '" + cl.text("from-units") + "'");
   const BodyAxes axes{signedAxisOption(cl.text("from-up"), "from-up"),

@@ -15,7 +15,7 @@ void addExportFlags(CommandLine& cl) {
 ExportOptions exportOptions(const CommandLine& cl) {
   ExportOptions options;
   if (cl.given("units")) {
-    options.unit = exportUnitFromString(cl.text("units"));
+    options.unit = lengthUnitFromString(cl.text("units"));
     if (!options.unit) throw UsageError("--units must be mm, cm, m or in, not '" + cl.text("units") + "'");
   }
   if (cl.given("up")) {

@@ -110,7 +110,7 @@ int runRender(int argc, char** argv) {
                                     : Eigen::Vector3d::UnitY();
   }
   if (std::abs(up.dot(front)) > 1e-9) throw UsageError("--up and --front must be different axes");
-  const auto unit = render::lengthUnitFromString(cl.text("unit"));
+  const auto unit = tapeUnitFromString(cl.text("unit"));
   if (!unit) throw UsageError("--unit must be mm, cm or in, not '" + cl.text("unit") + "'");
   const std::string colours = cl.text("colors");
   if (colours != "none" && colours != "reference")

@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     if (!options.view) return fail("--view must be front, side, back or top");
   }
   if (parser.isSet(unit)) {
-    options.unit = render::lengthUnitFromString(parser.value(unit).toStdString());
+    options.unit = tapeUnitFromString(parser.value(unit).toStdString());
     if (!options.unit) return fail("--unit must be mm, cm or in");
   }
   QSize windowSize;

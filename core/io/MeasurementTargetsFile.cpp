@@ -1,6 +1,7 @@
 #include "core/io/MeasurementTargetsFile.h"
 
 #include "core/common/InputError.h"
+#include "core/common/LengthUnit.h"
 #include "core/io/TextScanner.h"
 #include "core/model/TargetRange.h"
 #include "core/population/BodyMeasurements.h"
@@ -37,7 +38,7 @@ Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& s
   root.allowOnly({"units", "values", "sex"});
   sexOfTargets(doc); // checked here too, so that a bad "sex" is refused wherever it is read
   const std::string& units = root.get("units").asOneOf({"mm", "cm", "m", "in"});
-  const double toMm = units == "mm" ? 1.0 : units == "cm" ? 10.0 : units == "m" ? 1000.0 : 25.4;
+  const double toMm = millimetresPer(*lengthUnitFromString(units));
   const JsonNode values = root.get("values");
   if (values.type() != JsonValue::Type::Object) values.fail("must be an object of name: value");
   Targets targets(set.measurements.size());

@@ -24,41 +24,6 @@ Eigen::Matrix3d frame(const Eigen::Vector3d& up, const Eigen::Vector3d& front) {
 
 } // namespace
 
-const char* symbol(ExportUnit unit) {
-  switch (unit) {
-  case ExportUnit::Millimetre:
-    return "mm";
-  case ExportUnit::Centimetre:
-    return "cm";
-  case ExportUnit::Metre:
-    return "m";
-  case ExportUnit::Inch:
-    return "in";
-  }
-  return "mm";
-}
-
-std::optional<ExportUnit> exportUnitFromString(const std::string& text) {
-  for (const ExportUnit u :
-       {ExportUnit::Millimetre, ExportUnit::Centimetre, ExportUnit::Metre, ExportUnit::Inch})
-    if (text == symbol(u)) return u;
-  return std::nullopt;
-}
-
-double millimetresPer(ExportUnit unit) {
-  switch (unit) {
-  case ExportUnit::Millimetre:
-    return 1.0;
-  case ExportUnit::Centimetre:
-    return 10.0;
-  case ExportUnit::Metre:
-    return 1000.0;
-  case ExportUnit::Inch:
-    return 25.4;
-  }
-  return 1.0;
-}
-
 const char* toString(ExportUp up) {
   switch (up) {
   case ExportUp::AsIs:
@@ -100,12 +65,12 @@ Eigen::Matrix3d exportRotation(const BodyAxes& axes, ExportUp up) {
   return Eigen::Matrix3d::Identity();
 }
 
-TriangleMesh toExportSpace(const TriangleMesh& mesh, const BodyAxes& axes, ExportUnit unit,
+TriangleMesh toExportSpace(const TriangleMesh& mesh, const BodyAxes& axes, LengthUnit unit,
                            ExportUp up) {
   TriangleMesh out{mesh.vertices, mesh.faces};
   if (up != ExportUp::AsIs) out.vertices = mesh.vertices * exportRotation(axes, up).transpose();
   // Division, not multiplication by the inverse: 1 mm is then exactly 0.001 m as a double.
-  if (unit != ExportUnit::Millimetre) out.vertices /= millimetresPer(unit);
+  if (unit != LengthUnit::Millimetre) out.vertices /= millimetresPer(unit);
   return out;
 }
 
@@ -121,14 +86,14 @@ std::string upAxisName(const BodyAxes& axes, ExportUp up) {
 ExportSpace resolveExportSpace(const std::filesystem::path& path, MeshFormat format,
                                const ExportOptions& options) {
   if (format == MeshFormat::Glb) {
-    if (options.unit.value_or(ExportUnit::Metre) != ExportUnit::Metre ||
+    if (options.unit.value_or(LengthUnit::Metre) != LengthUnit::Metre ||
         options.up.value_or(ExportUp::Y) != ExportUp::Y)
       throw InputError(path.string(), "glTF is always in metres with +Y up (the glTF 2.0 "
                                       "specification); leave the unit and axis out, or choose "
                                       "m and y");
-    return {ExportUnit::Metre, ExportUp::Y};
+    return {LengthUnit::Metre, ExportUp::Y};
   }
-  return {options.unit.value_or(ExportUnit::Millimetre), options.up.value_or(ExportUp::AsIs)};
+  return {options.unit.value_or(LengthUnit::Millimetre), options.up.value_or(ExportUp::AsIs)};
 }
 
 void exportMesh(const std::filesystem::path& path, const TriangleMesh& mesh, const BodyAxes& axes,

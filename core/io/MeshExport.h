@@ -11,6 +11,7 @@
 // rotations, never mirrors, so a body stays a body and faces stay outward. For a set with
 // axis-aligned up and front the rotation only permutes and negates coordinates: exact.
 
+#include "core/common/LengthUnit.h"
 #include "core/io/MeshContents.h"
 #include "core/io/MeshFile.h"
 
@@ -20,12 +21,8 @@
 
 namespace mensura {
 
-enum class ExportUnit { Millimetre, Centimetre, Metre, Inch };
 enum class ExportUp { AsIs, Y, Z };
 
-const char* symbol(ExportUnit unit);                              // "mm", "cm", "m", "in"
-std::optional<ExportUnit> exportUnitFromString(const std::string& text); // the symbols only
-double millimetresPer(ExportUnit unit);                            // 1, 10, 1000, 25.4
 const char* toString(ExportUp up);                                 // "as-is", "y", "z"
 std::optional<ExportUp> exportUpFromString(const std::string& text);   // "y" or "z"
 
@@ -40,7 +37,7 @@ struct BodyAxes {
 };
 
 struct ExportOptions {
-  std::optional<ExportUnit> unit; // unset: millimetres (metres for glTF)
+  std::optional<LengthUnit> unit; // unset: millimetres (metres for glTF)
   std::optional<ExportUp> up;     // unset: as the set has it (+Y up for glTF)
   bool normals = true;            // OBJ vn, PLY nx ny nz, glTF NORMAL (STL always has its own)
   const VertexColors* colors = nullptr; // optional, one row per vertex (OBJ, PLY, glTF)
@@ -50,7 +47,7 @@ struct ExportOptions {
 Eigen::Matrix3d exportRotation(const BodyAxes& axes, ExportUp up);
 
 // The mesh as it will be written: turned by exportRotation, then divided by millimetresPer.
-TriangleMesh toExportSpace(const TriangleMesh& mesh, const BodyAxes& axes, ExportUnit unit,
+TriangleMesh toExportSpace(const TriangleMesh& mesh, const BodyAxes& axes, LengthUnit unit,
                            ExportUp up);
 
 // The up axis a file's coordinates have after the export, as written into it: "+y", "-z", or
@@ -60,7 +57,7 @@ std::string upAxisName(const BodyAxes& axes, ExportUp up);
 // The unit and axis an export to `format` uses. Throws InputError naming `path` when glTF is
 // asked for another unit than metres or another up axis than Y.
 struct ExportSpace {
-  ExportUnit unit;
+  LengthUnit unit;
   ExportUp up;
 };
 ExportSpace resolveExportSpace(const std::filesystem::path& path, MeshFormat format,

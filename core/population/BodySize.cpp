@@ -1,6 +1,7 @@
 #include "core/population/BodySize.h"
 
 #include "core/common/InputError.h"
+#include "core/common/LengthUnit.h"
 
 #include <cstdio>
 
@@ -18,19 +19,13 @@ std::string explain(const std::string& body, double height) {
   std::string message = body + " is " + number(height) +
                         " mm tall along the set's up axis; a person is " +
                         number(minimumBodyHeight) + " to " + number(maximumBodyHeight) + " mm";
-  struct Unit {
-    const char* name;
-    const char* flag;
-    double mm;
-  };
   std::string looks, flags;
-  for (const Unit& u : {Unit{"metres", "m", 1000.0}, Unit{"centimetres", "cm", 10.0},
-                        Unit{"inches", "in", 25.4}}) {
-    const double inMillimetres = height * u.mm;
+  for (const LengthUnit u : {LengthUnit::Metre, LengthUnit::Centimetre, LengthUnit::Inch}) {
+    const double inMillimetres = toMillimetres(height, u);
     if (inMillimetres < minimumBodyHeight || inMillimetres > maximumBodyHeight) continue;
-    looks += std::string(looks.empty() ? "" : " or ") + u.name + " (" + number(inMillimetres) +
-             " mm)";
-    flags += std::string(flags.empty() ? "" : "|") + u.flag;
+    looks += std::string(looks.empty() ? "" : " or ") + unitName(u) + " (" +
+             number(inMillimetres) + " mm)";
+    flags += std::string(flags.empty() ? "" : "|") + symbol(u);
   }
   if (!looks.empty())
     return message + ". The meshes look like " + looks +

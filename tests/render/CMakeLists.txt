@@ -3,6 +3,5 @@ mensura_add_test(ColorMapsTest SOURCES ColorMapsTest.cpp LIBRARIES mensura_rende
 mensura_add_test(CameraViewsTest SOURCES CameraViewsTest.cpp LIBRARIES mensura_render)
 mensura_add_test(MeasurementOverlayTest SOURCES MeasurementOverlayTest.cpp LIBRARIES mensura_render)
 mensura_add_test(SurfaceDifferenceTest SOURCES SurfaceDifferenceTest.cpp LIBRARIES mensura_render)
-mensura_add_test(UnitTest SOURCES UnitTest.cpp LIBRARIES mensura_render)
 mensura_add_test(SnapshotTest SOURCES SnapshotTest.cpp LIBRARIES mensura_render)
 mensura_add_test(BodySceneTest SOURCES BodySceneTest.cpp LIBRARIES mensura_render GUI)

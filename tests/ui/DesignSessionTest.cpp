@@ -192,12 +192,12 @@ private slots:
     Design d;
     d.targets = {{"stature", 1790.0}, {"no_such_measurement", 12.0}};
     d.parameters.s = 2;
-    d.unit = render::LengthUnit::Inch;
+    d.unit = LengthUnit::Inch;
     const QStringList unknown = session_->applyDesign(d);
     QCOMPARE(unknown, QStringList{"no_such_measurement"});
     QCOMPARE(session_->targets()[std::size_t(stature_)], std::optional<double>(1790.0));
     QCOMPARE(session_->parameters().s, 2);
-    QCOMPARE(session_->unit(), render::LengthUnit::Inch);
+    QCOMPARE(session_->unit(), LengthUnit::Inch);
     const Design back = session_->design();
     QCOMPARE(back.targets.size(), std::size_t(1));
     QCOMPARE(back.targets.at("stature"), 1790.0);

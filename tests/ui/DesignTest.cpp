@@ -19,7 +19,7 @@ Design sample() {
   d.parameters.lambda = 0.2;
   d.parameters.s = 4;
   d.parameters.maxIterations = 250;
-  d.unit = render::LengthUnit::Inch;
+  d.unit = LengthUnit::Inch;
   return d;
 }
 

@@ -18,9 +18,9 @@ class DisplayValueTest : public QObject {
   Q_OBJECT
 private slots:
   void lengthsInTheChosenUnit() {
-    QCOMPARE(formatValue(length(), 982.0, render::LengthUnit::Centimetre), QString("98.20 cm"));
-    QCOMPARE(formatValue(length(), 982.0, render::LengthUnit::Millimetre), QString("982.0 mm"));
-    QCOMPARE(formatValue(length(), 254.0, render::LengthUnit::Inch, false), QString("10.00"));
+    QCOMPARE(formatValue(length(), 982.0, LengthUnit::Centimetre), QString("98.20 cm"));
+    QCOMPARE(formatValue(length(), 982.0, LengthUnit::Millimetre), QString("982.0 mm"));
+    QCOMPARE(formatValue(length(), 254.0, LengthUnit::Inch, false), QString("10.00"));
   }
 
   void signedValuesNeverShowMinusZero() {
@@ -30,9 +30,9 @@ private slots:
     QCOMPARE(formatSigned(0.06, 1), QString("+0.1"));
     QCOMPARE(formatSigned(-1.25, 2), QString::fromUtf8("\u22121.25"));
     // An error of -0.003 mm in cm, with one extra decimal: 0.000 cm, no sign.
-    QCOMPARE(formatSignedValue(length(), -0.003, render::LengthUnit::Centimetre, 1),
+    QCOMPARE(formatSignedValue(length(), -0.003, LengthUnit::Centimetre, 1),
              QString("0.000 cm"));
-    QCOMPARE(formatSignedValue(length(), -3.0, render::LengthUnit::Centimetre),
+    QCOMPARE(formatSignedValue(length(), -3.0, LengthUnit::Centimetre),
              QString::fromUtf8("\u22120.30 cm"));
   }
 };

@@ -45,7 +45,7 @@ private slots:
     ExportDialog dialog(nullptr, true, true, "+z");
     dialog.setFile(dir_.filePath("a.glb"));
     const ExportChoice c = dialog.choice();
-    QCOMPARE(c.options.unit, std::optional(ExportUnit::Metre));
+    QCOMPARE(c.options.unit, std::optional(LengthUnit::Metre));
     QCOMPARE(c.options.up, std::optional(ExportUp::Y));
     QVERIFY(c.options.normals);
     QVERIFY(c.colours);
@@ -61,9 +61,9 @@ private slots:
   void stlHasNoNormalsOrColours() {
     ExportDialog dialog(nullptr, true, true, "+y");
     dialog.setFile(dir_.filePath("a.stl"));
-    dialog.setUnit(ExportUnit::Centimetre);
+    dialog.setUnit(LengthUnit::Centimetre);
     const ExportChoice c = dialog.choice();
-    QCOMPARE(c.options.unit, std::optional(ExportUnit::Centimetre));
+    QCOMPARE(c.options.unit, std::optional(LengthUnit::Centimetre));
     QVERIFY(!c.options.normals);
     QVERIFY(!c.colours);
   }
@@ -78,14 +78,14 @@ private slots:
     {
       ExportDialog dialog(nullptr, false, false, "+y");
       dialog.setFile(dir_.filePath("b.obj"));
-      dialog.setUnit(ExportUnit::Centimetre);
+      dialog.setUnit(LengthUnit::Centimetre);
       dialog.setUp(ExportUp::Z);
       dialog.accept();
     }
     ExportDialog again(nullptr, false, false, "+y");
     const ExportChoice c = again.choice();
     QVERIFY2(c.file.endsWith("body.obj"), qPrintable(c.file));
-    QCOMPARE(c.options.unit, std::optional(ExportUnit::Centimetre));
+    QCOMPARE(c.options.unit, std::optional(LengthUnit::Centimetre));
     QCOMPARE(c.options.up, std::optional(ExportUp::Z));
   }
 
@@ -117,7 +117,7 @@ private slots:
       if (!dialog) return;
       dialog->setFile(file);
       if (builtIn.isEmpty()) {
-        dialog->setUnit(ExportUnit::Centimetre);
+        dialog->setUnit(LengthUnit::Centimetre);
         dialog->setUp(ExportUp::AsIs); // an earlier test left Z up as the remembered choice
       }
       filled = true;

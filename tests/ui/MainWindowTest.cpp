@@ -136,7 +136,7 @@ private slots:
     QVERIFY2(std::abs(measured(waist_) - *target) < 1.0,
              qPrintable(QString("measured %1, target %2").arg(measured(waist_)).arg(*target)));
     // The badge and the table report the same, in the display unit.
-    QVERIFY(row(waist_)->badge()->text().contains(render::symbol(session().unit())));
+    QVERIFY(row(waist_)->badge()->text().contains(symbol(session().unit())));
     QCOMPARE(window_->errorTable()->rowCount(), session().count());
   }
 
@@ -166,7 +166,7 @@ private slots:
     const MeasurementRange& r = session().range(waist_);
     QDoubleSpinBox* spin = row(waist_)->spinBox();
     const double beyond = r.high + 3 * r.sd; // mm
-    spin->setValue(render::fromMillimetres(beyond, session().unit()));
+    spin->setValue(fromMillimetres(beyond, session().unit()));
     QVERIFY(std::abs(*session().targets()[std::size_t(waist_)] - beyond) < 0.1);
     QCOMPARE(row(waist_)->slider()->value(), sliderSteps); // the slider stops at its end
     QVERIFY(row(waist_)->findChildren<QLabel*>().size() > 0);
@@ -188,7 +188,7 @@ private slots:
     session().undoStack()->undo();
     QCOMPARE(session().targets()[std::size_t(waist_)], first);
     QCOMPARE(row(waist_)->slider()->value(), slider->value());
-    QVERIFY(std::abs(row(waist_)->spinBox()->value() - render::fromMillimetres(*first, session().unit())) < 0.01);
+    QVERIFY(std::abs(row(waist_)->spinBox()->value() - fromMillimetres(*first, session().unit())) < 0.01);
     session().undoStack()->undo();
     QVERIFY(!session().targets()[std::size_t(waist_)]);
     QVERIFY(!row(waist_)->pinButton()->isChecked());
@@ -312,10 +312,10 @@ private slots:
   }
 
   void unitSwitchIsRemembered() {
-    session().setUnit(render::LengthUnit::Inch);
+    session().setUnit(LengthUnit::Inch);
     QVERIFY(row(waist_)->spinBox()->suffix().contains("in"));
     QCOMPARE(QSettings().value("unit").toString(), QString("in"));
-    session().setUnit(render::LengthUnit::Millimetre);
+    session().setUnit(LengthUnit::Millimetre);
     QVERIFY(row(waist_)->spinBox()->suffix().contains("mm"));
   }
 
@@ -479,7 +479,7 @@ private slots:
 
   // The table: full names, the error in the display unit, never "-0.0", a click goes to the row.
   void theErrorTableReadsAsItShould() {
-    session().setUnit(render::LengthUnit::Centimetre);
+    session().setUnit(LengthUnit::Centimetre);
     session().setTarget(waist_, 880.0);
     waitForFinal();
     ErrorTable* table = window_->errorTable();
@@ -497,7 +497,7 @@ private slots:
     const QRect cell = table->visualItemRect(table->item(r, ErrorTable::Target));
     QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     QTRY_COMPARE(window_->focusWidget(), static_cast<QWidget*>(row(stature_)->spinBox()));
-    session().setUnit(render::LengthUnit::Millimetre);
+    session().setUnit(LengthUnit::Millimetre);
   }
 
   // After Enter in a spin box the badge says at once that the new value is being predicted.
@@ -505,7 +505,7 @@ private slots:
     session().setTarget(waist_, 880.0);
     waitForFinal();
     QVERIFY(!row(waist_)->badge()->text().contains("predicting"));
-    row(waist_)->spinBox()->setValue(render::fromMillimetres(900.0, session().unit())); // Enter
+    row(waist_)->spinBox()->setValue(fromMillimetres(900.0, session().unit())); // Enter
     QVERIFY2(row(waist_)->badge()->text().contains("predicting"), qPrintable(row(waist_)->badge()->text()));
     waitForFinal();
     QVERIFY(!row(waist_)->badge()->text().contains("predicting"));

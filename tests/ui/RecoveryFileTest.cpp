@@ -30,7 +30,7 @@ Design designWithStature(double mm) {
   d.model = "test cylinders";
   d.targets = {{"stature", mm}, {"waist_circumference", 800.0}};
   d.parameters.l = 2.5;
-  d.unit = render::LengthUnit::Inch;
+  d.unit = LengthUnit::Inch;
   return d;
 }
 

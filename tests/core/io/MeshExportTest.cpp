@@ -67,10 +67,10 @@ class MeshExportTest : public QObject {
 
 private slots:
   void unitsAndAxesParse() {
-    QCOMPARE(exportUnitFromString("in"), std::optional(ExportUnit::Inch));
-    QCOMPARE(exportUnitFromString("m"), std::optional(ExportUnit::Metre));
-    QVERIFY(!exportUnitFromString("km"));
-    QCOMPARE(millimetresPer(ExportUnit::Inch), 25.4);
+    QCOMPARE(lengthUnitFromString("in"), std::optional(LengthUnit::Inch));
+    QCOMPARE(lengthUnitFromString("m"), std::optional(LengthUnit::Metre));
+    QVERIFY(!lengthUnitFromString("km"));
+    QCOMPARE(millimetresPer(LengthUnit::Inch), 25.4);
     QCOMPARE(exportUpFromString("z"), std::optional(ExportUp::Z));
     QVERIFY(!exportUpFromString("x"));
   }
@@ -133,7 +133,7 @@ private slots:
     const BodyAxes axes = zUpSet ? BodyAxes{Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitY()}
                                  : BodyAxes{};
     ExportOptions options;
-    if (!unit.isEmpty()) options.unit = exportUnitFromString(unit.toStdString());
+    if (!unit.isEmpty()) options.unit = lengthUnitFromString(unit.toStdString());
     if (!up.isEmpty()) options.up = exportUpFromString(up.toStdString());
     const fs::path path = temp(file);
     exportMesh(path, body, axes, options);
@@ -149,7 +149,7 @@ private slots:
     QCOMPARE(report.boundaryEdges, 0L);
     const auto expected = expectedBounds(
         body.vertices, {from[0], from[1], from[2]}, {sign[0], sign[1], sign[2]},
-        millimetresPer(*exportUnitFromString(expectUnit.toStdString())), isStl);
+        millimetresPer(*lengthUnitFromString(expectUnit.toStdString())), isStl);
     const auto got = bounds(back.vertices);
     for (int r = 0; r < 2; ++r)
       for (int k = 0; k < 3; ++k)
@@ -266,7 +266,7 @@ private slots:
 
   void glbRefusesOtherUnitsAndAxes() {
     ExportOptions mm;
-    mm.unit = ExportUnit::Millimetre;
+    mm.unit = LengthUnit::Millimetre;
     test::expectInputError([&] { exportMesh(temp("x.glb"), sampleBody(), {}, mm); }, "x.glb",
                            "glTF is always in metres with +Y up", -1);
     ExportOptions z;
@@ -275,7 +275,7 @@ private slots:
                            "glTF is always in metres with +Y up", -1);
     QVERIFY(!fs::exists(temp("x.glb")));
     ExportOptions metresY;
-    metresY.unit = ExportUnit::Metre;
+    metresY.unit = LengthUnit::Metre;
     metresY.up = ExportUp::Y;
     exportMesh(temp("x.glb"), sampleBody(), {}, metresY);
     QVERIFY(fs::exists(temp("x.glb")));
