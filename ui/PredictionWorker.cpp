@@ -105,7 +105,7 @@ void PredictionWorker::execute(const Job& job, const CancellationToken& token) {
       token.throwIfCancelled();
       if (!p.vertices || p.vertices.get() == lastSent) return;
       const Clock::time_point now = Clock::now();
-      if (!p.stageFinished && now - lastShape < shapeInterval_) return;
+      if (!p.stageFinished && now - lastShape < shapeInterval) return;
       lastShape = now;
       lastSent = p.vertices.get();
       emit shapeReady(job.id, p.stage, p.stageFinished, p.vertices);

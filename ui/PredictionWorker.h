@@ -47,9 +47,6 @@ public:
   // Cancels the running and the queued job.
   void cancelAll();
 
-  // Minimum time between two intermediate shapes (stage ends are always reported).
-  void setShapeInterval(std::chrono::milliseconds interval) { shapeInterval_ = interval; }
-
   // The worker thread's nice value (Linux), above the GUI's 0.
   static constexpr int workerNice = 4;
 
@@ -87,7 +84,8 @@ private:
   std::shared_ptr<const Predictor> predictor_;
   std::shared_ptr<const Measurer> measurer_;
   Counters counters_;
-  std::chrono::milliseconds shapeInterval_{100};
+  // Minimum time between two intermediate shapes (stage ends are always reported).
+  static constexpr std::chrono::milliseconds shapeInterval{100};
   std::thread thread_;
 };
 

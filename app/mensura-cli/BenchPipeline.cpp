@@ -162,7 +162,6 @@ int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) 
     int n = 0;
   };
   std::map<std::pair<int, std::string>, Stat> stats; // (method, kind)
-  std::vector<double> methodTotal(3, 0.0);
   int fullWorse = 0, pairs = 0;
   std::map<std::string, Stat> full; // per measurement, method full
   struct Pair {

@@ -130,7 +130,7 @@ SharedGplvm::SharedGplvm(const std::vector<GplvmView>& views, const SharedGplvmO
   const Objective f = [this](const Eigen::VectorXd& p, Eigen::VectorXd& g) {
     return negativeLogLikelihood(p, &g);
   };
-  trainingEvaluations_ = minimise(f, packed, options.trainingIterations);
+  minimise(f, packed, options.trainingIterations);
   const Eigen::Index q = options.latentDimensions;
   latents_ = Eigen::Map<const Eigen::MatrixXd>(packed.data(), n, q);
   for (std::size_t v = 0; v < views_.size(); ++v)

@@ -46,12 +46,10 @@ public:
   // Throws std::invalid_argument for anything else.
   SharedGplvm(const std::vector<GplvmView>& views, const SharedGplvmOptions& options = {});
 
-  int viewCount() const { return static_cast<int>(views_.size()); }
   int latentDimensions() const { return static_cast<int>(latents_.cols()); }
   const Eigen::MatrixXd& latents() const { return latents_; }
   const RbfBiasWhiteKernel& kernel(int view) const { return views_[std::size_t(view)].kernel; }
   double trainingNegativeLogLikelihood() const { return trainedNll_; }
-  int trainingEvaluations() const { return trainingEvaluations_; } // likelihood evaluations
 
   // The latent point for a (partial) observation of view `view`, in the caller's units.
   // values: in, D_v entries (ignored where !given); given: in, D_v flags, at least one true.
@@ -87,7 +85,6 @@ private:
   Eigen::MatrixXd latents_;
   SharedGplvmOptions options_;
   double trainedNll_ = 0.0;
-  int trainingEvaluations_ = 0;
 };
 
 } // namespace mensura::eval

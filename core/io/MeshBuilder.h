@@ -56,7 +56,6 @@ public:
   }
 
   std::size_t vertexCount() const { return vertexCount_; }
-  std::size_t polygonCount() const { return polygonCount_; }
   const MeshReadOptions& options() const { return options_; }
   const std::string& source() const { return source_; }
 
