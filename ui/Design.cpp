@@ -1,6 +1,8 @@
 #include "ui/Design.h"
 
+#include "core/common/InputError.h"
 #include "core/io/Json.h"
+#include "core/io/MeasurementTargetsFile.h"
 #include "core/io/PredictionParametersJson.h"
 
 namespace mensura::ui {
@@ -60,8 +62,17 @@ void writeDesignFile(const std::filesystem::path& path, const Design& design) {
   writeJsonFile(path, designToJson(design));
 }
 
-Design readDesignFile(const std::filesystem::path& path) {
-  return designFromJson(readJsonFile(path));
+Design readDesignFile(const std::filesystem::path& path, const MeasurementSet* set) {
+  const JsonDocument document = readJsonFile(path);
+  if (!isMeasurementTargets(document)) return designFromJson(document);
+  if (!set) throw InputError(path.string(), "is a measurements file, not a design; open a model first");
+  const Targets targets = parseMeasurementTargets(document, *set);
+  Design design;
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    if (targets[i]) design.targets[set->measurements[i].name] = *targets[i];
+  if (const auto unit = tapeUnitFromString(document.root().get("units").asString()))
+    design.unit = *unit;
+  return design;
 }
 
 } // namespace mensura::ui

@@ -10,6 +10,7 @@
 #include "core/fit/Prediction.h"
 #include "core/fit/PredictionParameterTable.h" // the method names, for the users of designs
 #include "core/common/LengthUnit.h"
+#include "core/io/DesignFormat.h"
 
 #include <filesystem>
 #include <map>
@@ -18,12 +19,10 @@
 namespace mensura {
 class JsonValue;
 struct JsonDocument;
+struct MeasurementSet;
 } // namespace mensura
 
 namespace mensura::ui {
-
-inline constexpr const char* designFormatId = "mensura-design";
-inline constexpr int designFormatVersion = 1;
 
 struct Design {
   std::string model;                     // name of the model it was made with (informative)
@@ -41,6 +40,10 @@ JsonValue designToJson(const Design& design);
 Design designFromJson(const JsonDocument& document);
 
 void writeDesignFile(const std::filesystem::path& path, const Design& design);
-Design readDesignFile(const std::filesystem::path& path);
+// A design file; or a measurements file (core/io/MeasurementTargetsFile: a targets file or
+// what mensura-cli measure --json writes), read as a design that pins those measurements,
+// its names resolved on `set` (ISO terms too) and its unit kept where it is a tape unit.
+// path: in. set: in, the open model's measurements; without one a measurements file is refused.
+Design readDesignFile(const std::filesystem::path& path, const MeasurementSet* set = nullptr);
 
 } // namespace mensura::ui

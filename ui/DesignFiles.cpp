@@ -60,7 +60,7 @@ bool DesignFiles::openDesign(const QString& file) {
   }
   QStringList unknown;
   if (!tryReport(tr("Could not open the design"), [&] {
-        const Design design = readDesignFile(file.toStdString());
+        const Design design = readDesignFile(file.toStdString(), &session_.model().measurementSet);
         // A target the session would refuse is the file's error, said before anything changes.
         for (const auto& [name, mm] : design.targets)
           if (const int i = session_.model().measurementSet.indexOf(name); i >= 0)

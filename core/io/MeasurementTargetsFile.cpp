@@ -2,6 +2,7 @@
 
 #include "core/common/InputError.h"
 #include "core/common/LengthUnit.h"
+#include "core/io/DesignFormat.h"
 #include "core/io/TextScanner.h"
 #include "core/model/TargetRange.h"
 #include "core/population/BodyMeasurements.h"
@@ -32,18 +33,41 @@ std::vector<int> measurementsNamed(const std::string& name, const MeasurementSet
   return indices;
 }
 
+bool isMeasurementTargets(const JsonDocument& doc) {
+  const JsonNode root = doc.root();
+  return root.type() == JsonValue::Type::Object && !root.has("format") &&
+         (root.has("values") || root.has("measurements"));
+}
+
 Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& set,
                                 const MeasurementStatistics* statistics) {
   const JsonNode root = doc.root();
-  root.allowOnly({"units", "values", "sex"});
+  // Three layouts name the same thing: a targets file ("values"), what mensura-cli measure
+  // --json writes ("measurements") and a design (its "targets", always in mm).
+  const bool design = root.has("format");
+  if (design) {
+    if (root.get("format").asString() != designFormatId)
+      root.get("format").fail("must be \"" + std::string(designFormatId) +
+                              "\" (a design) or absent (a measurements file)");
+    root.allowOnly({"format", "version", "model", "unit", "parameters", "targets"});
+  } else {
+    root.allowOnly({"units", "values", "measurements", "sex"});
+    if (root.has("values") == root.has("measurements"))
+      root.fail(std::string(root.has("values") ? "has both \"values\" and \"measurements\"; give one"
+                                               : "has no \"values\"") +
+                " (an object of name: value; \"measurements\", as mensura-cli measure --json "
+                "writes it, is read too)");
+  }
   sexOfTargets(doc); // checked here too, so that a bad "sex" is refused wherever it is read
-  const std::string& units = root.get("units").asOneOf({"mm", "cm", "m", "in"});
+  const std::string units = design ? "mm" : root.get("units").asOneOf({"mm", "cm", "m", "in"});
   const double toMm = millimetresPer(*lengthUnitFromString(units));
-  const JsonNode values = root.get("values");
+  const JsonNode values =
+      root.get(design ? "targets" : root.has("values") ? "values" : "measurements");
   if (values.type() != JsonValue::Type::Object) values.fail("must be an object of name: value");
   Targets targets(set.measurements.size());
   std::vector<std::string> givenAs(set.measurements.size()); // the key that set each target
   for (const auto& [name, node] : values.members()) {
+    if (node.type() == JsonValue::Type::Null) continue; // measure's "could not be measured"
     const std::vector<int> indices = measurementsNamed(name, set);
     if (indices.empty())
       node.fail("is not a measurement of this model; valid names: " + validNames(set) +

@@ -4,7 +4,10 @@
 //   {"units": "mm", "values": {"stature": 1755, "chest_circumference": 1010}}
 //
 // "units" is one of "mm", "cm", "m", "in" (values are converted to mm); "values" names any
-// subset of the model's measurements, the rest are inferred. A name may also be the ISO 8559-1
+// subset of the model's measurements, the rest are inferred; a null value leaves it unset.
+// The same reader takes what mensura-cli measure --json writes ("measurements" in place of
+// "values") and a designer's design file (core/io/DesignFormat.h: its "targets", in mm), so
+// that scan -> measure -> predict -> designer needs no conversion. A name may also be the ISO 8559-1
 // or ISO 7250-1 term of a catalogue measurement, in any case and spacing ("hip girth",
 // "Inside-leg length"); a term for both sides ("foot length") sets both. Or from one row of an ANSUR II
 // style CSV (mm), through each measurement's ANSUR column (MeasurementDefinition::ansurColumn,
@@ -29,6 +32,10 @@ namespace mensura {
 // The measurements of `set` that a targets file's key names: the measurement of that name, or
 // those the ISO term or alias names (core/population/BodyMeasurements.h). Empty: none.
 std::vector<int> measurementsNamed(const std::string& name, const MeasurementSet& set);
+
+// Whether doc is a measurements file rather than a design: an object with "values" or
+// "measurements" and no "format".
+bool isMeasurementTargets(const JsonDocument& doc);
 
 // statistics: in, optional: values outside acceptedTargetRange (core/model/TargetRange) are
 // refused as absurd.

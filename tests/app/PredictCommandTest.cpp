@@ -94,6 +94,24 @@ private slots:
       QVERIFY(root.get("stages").get(stage).get("ms").asNumber() >= 0.0);
   }
 
+  // scan -> measure -> predict with no conversion: measure --json's output is a targets file.
+  void predictsFromWhatMeasureWrites() {
+    const Run measured = cli({"measure", "--set", setDir, "--mesh", setDir + "/subjects/c2.ply",
+                              "--json"});
+    QVERIFY2(measured.exitCode == 0, qPrintable(measured.err));
+    writeText(file("measured.json"), measured.out.toUtf8());
+    const Run run = cli({"predict", "--model", model_, "--measurements", file("measured.json"),
+                         "--out", file("measured.ply"), "--report", file("measured-report.json"),
+                         "--quiet"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const JsonDocument report = readJsonFile(file("measured-report.json").toStdString());
+    const JsonNode list = report.root().get("measurements");
+    for (std::size_t i = 0; i < list.size(); ++i) // every measurement was a target, and is met
+      QVERIFY2(list.at(i).get("target").type() == JsonValue::Type::Number &&
+                   list.at(i).get("absError").asNumber() < 0.5,
+               list.at(i).get("name").asString().c_str());
+  }
+
   // Every termination criterion is settable; the report records the ones used.
   void terminationCriteriaAreSettable_data() {
     QTest::addColumn<QStringList>("options");

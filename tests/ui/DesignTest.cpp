@@ -2,6 +2,7 @@
 
 #include "core/common/InputError.h"
 #include "core/io/Json.h"
+#include "core/measure/MeasurementDefinition.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -65,6 +66,27 @@ private slots:
     // Messages name the file.
     QVERIFY(errorOf(R"({"format": "mensura-design", "version": 7})").contains("d.json"));
   }
+  // What mensura-cli measure --json writes opens as a design pinning those measurements.
+  void aMeasurementsFileOpensAsADesign() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("scan.json");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(R"({"units": "in", "measurements": {"stature": 70, "waist": null}})");
+    file.close();
+    MeasurementSet set;
+    for (const char* name : {"stature", "waist"}) {
+      MeasurementDefinition m;
+      m.name = name;
+      set.measurements.push_back(m);
+    }
+    const Design d = readDesignFile(path.toStdString(), &set);
+    QCOMPARE(d.targets.size(), std::size_t{1});
+    QCOMPARE(d.targets.at("stature"), 1778.0);
+    QCOMPARE(d.unit, LengthUnit::Inch);
+    QVERIFY_THROWS_EXCEPTION(InputError, readDesignFile(path.toStdString()));
+  }
+
   void missingFileNamesThePath() {
     try {
       readDesignFile("/nonexistent/design.json");

@@ -102,6 +102,38 @@ private slots:
     }
   }
 
+  // measure --json's layout and a design's read as targets: scan -> measure -> predict.
+  void readsWhatMeasureWritesAndADesign() {
+    const auto measured = parseJson(
+        R"({"units": "mm", "measurements": {"stature": 1712.5, "crotch_height": null}})", "m.json");
+    QVERIFY(isMeasurementTargets(measured));
+    const Targets t = parseMeasurementTargets(measured, set_);
+    QCOMPARE(t[0].value(), 1712.5);
+    QVERIFY(!t[1]); // null: measure could not measure it
+
+    const auto design = parseJson(R"({"format": "mensura-design", "version": 1, "unit": "in",
+        "parameters": {"l": 3}, "targets": {"stature": 1800, "hip girth": 1010}})", "d.json");
+    QVERIFY(!isMeasurementTargets(design));
+    const Targets d = parseMeasurementTargets(design, set_);
+    QCOMPARE(d[0].value(), 1800.0); // a design's targets are mm whatever its display unit
+    QCOMPARE(d[4].value(), 1010.0);
+  }
+
+  void refusesTwoLayoutsAtOnceAndOtherFormats() {
+    const auto message = [&](const std::string& text) {
+      try {
+        parse(text, set_);
+      } catch (const InputError& e) {
+        return QString(e.what());
+      }
+      return QString();
+    };
+    QVERIFY(message(R"({"units": "mm", "values": {}, "measurements": {}})").contains("both"));
+    QVERIFY(message(R"({"units": "mm"})").contains("has no \"values\""));
+    QVERIFY(message(R"({"format": "mensura-report", "targets": {}})").contains("mensura-design"));
+    QVERIFY(message(R"({"units": "mm", "targets": {"stature": 1}})").contains("targets"));
+  }
+
   void unknownNamesPointToTheCatalogue() {
     try {
       parse(R"({"units": "mm", "values": {"shoe size": 42}})", set_);
