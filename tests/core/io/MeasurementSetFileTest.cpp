@@ -1,6 +1,7 @@
 #include "core/io/MeasurementSetFile.h"
 
 #include "core/common/InputError.h"
+#include "tests/support/RandomEdits.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -8,6 +9,7 @@
 #include <random>
 
 using namespace mensura;
+using namespace std::literals;
 
 namespace {
 
@@ -316,22 +318,7 @@ private slots:
     std::mt19937 random(5);
     int refused = 0;
     for (int trial = 0; trial < 3000; ++trial) {
-      std::string text = original;
-      const int edits = 1 + static_cast<int>(random() % 4);
-      for (int e = 0; e < edits; ++e) {
-        const std::size_t at = random() % text.size();
-        switch (random() % 3) {
-        case 0:
-          text[at] = static_cast<char>(random() % 256);
-          break;
-        case 1:
-          text.erase(at, 1 + random() % 8);
-          break;
-        default:
-          text.insert(at, 1, "{}[]\",:0-9e.\x01"[random() % 14]);
-        }
-        if (text.empty()) text.push_back('[');
-      }
+      const std::string text = test::randomlyEdited(original, random, "{}[]\",:0-9e.\x01\0"sv, '[');
       try {
         const MeasurementSet set = parseMeasurementSet(parseJson(text, "m.json"), smallTemplate);
         for (const BodyPart& part : set.parts)

@@ -6,6 +6,7 @@
 #include "core/io/MeasurementSetFile.h"
 #include "core/io/MeshFile.h"
 #include "core/measure/Measurer.h"
+#include "tests/support/RandomEdits.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -21,6 +22,7 @@
 #include <unistd.h>
 
 using namespace mensura;
+using namespace std::literals;
 using mensura::test::CylinderSet;
 namespace fs = std::filesystem;
 
@@ -258,22 +260,7 @@ private slots:
     std::mt19937 random(11);
     int refused = 0;
     for (int trial = 0; trial < 3000; ++trial) {
-      std::string text = original;
-      const int edits = 1 + static_cast<int>(random() % 4);
-      for (int e = 0; e < edits; ++e) {
-        const std::size_t at = random() % text.size();
-        switch (random() % 3) {
-        case 0:
-          text[at] = static_cast<char>(random() % 256);
-          break;
-        case 1:
-          text.erase(at, 1 + random() % 8);
-          break;
-        default:
-          text.insert(at, 1, "{}[]\",:0-e.\x01"[random() % 13]);
-        }
-        if (text.empty()) text.push_back('{');
-      }
+      const std::string text = test::randomlyEdited(original, random, "{}[]\",:0-e.\x01\0"sv, '{');
       try {
         parseTrainingSetManifest(parseJson(text, "manifest.json"), committedSet);
       } catch (const InputError&) {
