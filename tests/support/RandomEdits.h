@@ -9,7 +9,8 @@
 namespace mensura::test {
 
 // text: in, the valid file. random: in and out. insertable: in, the characters insertions
-// draw from (a string_view may hold a NUL). whenEmpty: in, what an edit that emptied the text leaves. Returns the edited text.
+// draw from (a string_view may hold a NUL). whenEmpty: in, what an edit that emptied the text
+// leaves. Returns the edited text.
 inline std::string randomlyEdited(std::string text, std::mt19937& random,
                                   std::string_view insertable, char whenEmpty) {
   const int edits = 1 + static_cast<int>(random() % 4);
