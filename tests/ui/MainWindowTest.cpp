@@ -485,8 +485,12 @@ private slots:
     ErrorTable* table = window_->errorTable();
     QVERIFY(table->horizontalHeaderItem(ErrorTable::ErrorMm)->text().contains("cm"));
     for (int r = 0; r < table->rowCount(); ++r) {
-      const QString name = table->item(r, ErrorTable::Name)->text();
-      QCOMPARE(table->columnWidth(ErrorTable::Name) >= table->fontMetrics().horizontalAdvance(name), true);
+      // Every cell fits its column (widths are measured once per refresh, after the fill).
+      for (int c = 0; c < ErrorTable::ColumnCount; ++c) {
+        const QString text = table->item(r, c)->text();
+        QVERIFY2(table->columnWidth(c) >= table->fontMetrics().horizontalAdvance(text),
+                 qPrintable(text));
+      }
       for (const int c : {int(ErrorTable::ErrorMm), int(ErrorTable::ErrorPercent)}) {
         const QString text = table->item(r, c)->text();
         QVERIFY2(!QRegularExpression("^[-\\x{2212}]0[.,]0*$").match(text).hasMatch(), qPrintable(text));
