@@ -136,6 +136,22 @@ private slots:
     }
   }
 
+  // What refuses the write even to root (the README's commands run as root): a file where the
+  // folder should be. The file stays as it was.
+  void aFileInPlaceOfTheFolderIsAnInputError() {
+    const fs::path notAFolder = folder() / "not-a-folder";
+    writePlain(notAFolder, "a file");
+    const fs::path target = notAFolder / "x.ply";
+    try {
+      writeFileAtomically(target, std::string_view("data"));
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QCOMPARE(e.source(), target.string());
+      QVERIFY2(QString(e.what()).contains("Not a directory"), e.what());
+    }
+    QCOMPARE(contentsOf(notAFolder), std::string("a file"));
+  }
+
   void aReadOnlyFolderIsAnInputError() {
     if (::geteuid() == 0) QSKIP("running as root: permissions are not enforced");
     const fs::path locked = folder() / "locked";
