@@ -17,3 +17,12 @@ mensura_add_test(AtomicFolderTest SOURCES AtomicFolderTest.cpp)
 mensura_add_test(UniqueFileNamesTest SOURCES UniqueFileNamesTest.cpp)
 mensura_add_test(PredictionParametersJsonTest SOURCES PredictionParametersJsonTest.cpp)
 mensura_add_test(MeasurementTargetsFileTest SOURCES MeasurementTargetsFileTest.cpp)
+
+# The committed cylinder set is the output of tools/make-cylinder-set.cpp, kept in step by a test.
+add_executable(make-cylinder-set ${PROJECT_SOURCE_DIR}/tools/make-cylinder-set.cpp)
+target_link_libraries(make-cylinder-set PRIVATE mensura_core mensura_warnings)
+target_include_directories(make-cylinder-set PRIVATE "${PROJECT_SOURCE_DIR}")
+add_test(NAME CylinderSetIsItsGeneratorsOutput COMMAND ${CMAKE_COMMAND}
+  -DGENERATOR=$<TARGET_FILE:make-cylinder-set> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cylinder-set
+  -DCOMMITTED=${MENSURA_TEST_DATA_DIR}/sets/cylinders
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/CompareGeneratedSet.cmake)

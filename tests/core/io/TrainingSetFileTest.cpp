@@ -110,44 +110,6 @@ TrainingSet manyCylinders(int count) {
 class TrainingSetFileTest : public QObject {
   Q_OBJECT
 private slots:
-  // Rewrites tests/data/sets/cylinders from CylinderSet when MENSURA_REGENERATE_TEST_DATA=1.
-  // The folder is written the way a user would assemble one by hand: an OBJ template, subjects
-  // as ASCII PLY, binary PLY and OBJ, a hand-ordered manifest with metadata.
-  void regenerateCommittedSet() {
-    if (qEnvironmentVariable("MENSURA_REGENERATE_TEST_DATA") != "1")
-      QSKIP("set MENSURA_REGENERATE_TEST_DATA=1 to rewrite tests/data/sets/cylinders");
-    const fs::path dir = fs::path(MENSURA_SOURCE_DIR) / "tests/data/sets/cylinders";
-    fs::remove_all(dir);
-    fs::create_directories(dir / "subjects");
-    writeMesh(dir / "template.obj", CylinderSet::mesh(100.0, 1000.0));
-    writeMeasurementSetFile(dir / "measurements.json", CylinderSet::measurementSet());
-    JsonValue manifest = JsonValue::object();
-    manifest.set("format", "mensura-training-set");
-    manifest.set("version", 1);
-    manifest.set("name", "Analytic cylinders");
-    manifest.set("description", "Capped 12-sided prisms with known measurements, for the tests");
-    manifest.set("units", "mm");
-    manifest.set("up", "y");
-    manifest.set("front", "z");
-    manifest.set("template", "template.obj");
-    manifest.set("measurements", "measurements.json");
-    JsonValue& subjects = manifest.set("subjects", JsonValue::array());
-    const char* files[] = {"subjects/c1.ply", "subjects/c2.ply", "subjects/c3.obj"};
-    for (int i = 0; i < 3; ++i) {
-      const CylinderSet::Subject& s = CylinderSet::subjects[i];
-      MeshWriteOptions options;
-      options.binary = i == 1;
-      writeMesh(dir / files[i], CylinderSet::mesh(s.radius, s.height), options);
-      JsonValue& entry = subjects.push(JsonValue::object());
-      entry.set("id", s.id);
-      entry.set("mesh", files[i]);
-      JsonValue& metadata = entry.set("metadata", JsonValue::object());
-      metadata.set("sex", s.sex);
-      metadata.set("age", s.age);
-    }
-    writeJsonFile(dir / "manifest.json", manifest);
-  }
-
   void loadsTheCommittedSet() {
     const TrainingSet set = loadTrainingSet(committedSet);
     QCOMPARE(set.name, std::string("Analytic cylinders"));
