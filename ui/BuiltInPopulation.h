@@ -5,7 +5,7 @@
 
 #include "core/common/Cancellation.h"
 #include "core/io/TrainingSetFile.h"
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 #include "core/population/synthetic/SyntheticPopulation.h"
 
 #include <QString>

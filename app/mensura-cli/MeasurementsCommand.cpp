@@ -9,7 +9,7 @@
 #include "core/io/MeasurementTargetsFile.h"
 #include "core/io/ModelFile.h"
 #include "core/io/TrainingSetFile.h"
-#include "core/population/BodyMeasurements.h"
+#include "core/model/BodyMeasurements.h"
 
 #include <algorithm>
 #include <cstdio>

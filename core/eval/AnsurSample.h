@@ -1,7 +1,7 @@
 #pragma once
 // The `meas` protocol's inputs: tape measurements of real people, ANSUR II rows (6,068 US Army
 // soldiers) read through each measurement's ANSUR column (MeasurementDefinition::ansurColumn, else
-// the catalogue's in core/population/BodyMeasurements.h). Measurements without a column stay
+// the catalogue's in core/model/BodyMeasurements.h). Measurements without a column stay
 // unset: the methods infer them, and the errors are reported on the mapped ones only. Rows are
 // picked by a seeded shuffle, women and men in the training set's proportion.
 

@@ -8,7 +8,7 @@
 #include "core/common/ParallelFor.h"
 #include "core/eval/EvaluationResult.h"
 #include "core/eval/SharedGplvm.h"
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 
 #include <cstdint>
 #include <filesystem>

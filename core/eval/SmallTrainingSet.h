@@ -7,7 +7,7 @@
 
 #include "core/eval/EvaluationResult.h"
 #include "core/eval/SharedGplvm.h"
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 #include "core/io/MeasurementSetFile.h"
 
 #include "core/common/InputError.h"
-#include "core/population/BodyMeasurements.h"
+#include "core/model/BodyMeasurements.h"
 
 #include <algorithm>
 #include <cmath>

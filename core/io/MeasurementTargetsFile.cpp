@@ -5,7 +5,7 @@
 #include "core/io/DesignFormat.h"
 #include "core/io/TextScanner.h"
 #include "core/model/TargetRange.h"
-#include "core/population/BodyMeasurements.h"
+#include "core/model/BodyMeasurements.h"
 
 #include <algorithm>
 #include <cctype>

@@ -11,7 +11,7 @@
 // or ISO 7250-1 term of a catalogue measurement, in any case and spacing ("hip girth",
 // "Inside-leg length"); a term for both sides ("foot length") sets both. Or from one row of an ANSUR II
 // style CSV (mm), through each measurement's ANSUR column (MeasurementDefinition::ansurColumn,
-// else the catalogue's in core/population/BodyMeasurements.h); a blank cell leaves it unset.
+// else the catalogue's in core/model/BodyMeasurements.h); a blank cell leaves it unset.
 //
 // Every error is one InputError line naming the file (and the line): an unknown measurement
 // (with the list of valid names), a value that is not a number, not positive, absurd (over
@@ -30,7 +30,7 @@
 namespace mensura {
 
 // The measurements of `set` that a targets file's key names: the measurement of that name, or
-// those the ISO term or alias names (core/population/BodyMeasurements.h). Empty: none.
+// those the ISO term or alias names (core/model/BodyMeasurements.h). Empty: none.
 std::vector<int> measurementsNamed(const std::string& name, const MeasurementSet& set);
 
 // Whether doc is a measurements file rather than a design: an object with "values" or

@@ -19,7 +19,7 @@
 #include "core/common/Limits.h"
 #include "core/io/Json.h"
 #include "core/io/MeshFile.h"
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 
 #include <filesystem>
 #include <functional>

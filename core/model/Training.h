@@ -5,7 +5,7 @@
 
 #include "core/common/Cancellation.h"
 #include "core/model/Model.h"
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 
 #include <functional>
 #include <string>

@@ -5,7 +5,7 @@
 // floor to the crown: what stature measures); adults and children from 300 mm to 3 m pass.
 
 #include "core/mesh/TriangleMesh.h"
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-target_sources(mensura_core PRIVATE BodyMeasurements.cpp AnsurStatistics.cpp AnsurPercentiles.cpp
+target_sources(mensura_core PRIVATE AnsurStatistics.cpp AnsurPercentiles.cpp
   BuiltInPopulation.cpp BodySize.cpp)
 target_sources(mensura_core PRIVATE
   makehuman/MorphTarget.cpp makehuman/MacroWeights.cpp makehuman/Random.cpp

@@ -6,7 +6,7 @@
 
 #include "core/mesh/AnalyticShapes.h"
 #include "core/model/Training.h"
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 
 #include <cmath>
 #include <memory>

@@ -1,6 +1,6 @@
 #include "core/population/makehuman/Hm08MeasurementSet.h"
 
-#include "core/population/BodyMeasurements.h"
+#include "core/model/BodyMeasurements.h"
 #include "core/population/makehuman/Hm08Landmarks.h"
 #include "core/population/makehuman/Hm08Parts.h"
 

@@ -5,7 +5,7 @@
 // defined on hm08 (landmarks, parts, measurements).
 
 #include "core/common/Cancellation.h"
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 #include "core/population/makehuman/AdultSampler.h"
 
 #include <Eigen/Core>

@@ -1,7 +1,7 @@
 #include "core/population/synthetic/BodyTemplate.h"
 
 #include "core/mesh/MeshTopology.h"
-#include "core/population/BodyMeasurements.h"
+#include "core/model/BodyMeasurements.h"
 #include "core/mesh/MeshIntersections.h"
 #include "core/population/synthetic/SurfaceRemesher.h"
 #include "core/population/synthetic/TemplateLandmarks.h"

@@ -1,6 +1,6 @@
 #include "core/population/synthetic/TemplateLandmarks.h"
 
-#include "core/population/BodyMeasurements.h"
+#include "core/model/BodyMeasurements.h"
 
 #include <algorithm>
 #include <cmath>

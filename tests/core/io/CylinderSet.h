@@ -8,7 +8,7 @@
 // 2*pi*j/12 (x = r cos, z = r sin), 61 = top centre. Faces: 0..11 bottom cap, 12..107 side,
 // 108..119 top cap, all counter-clockwise seen from outside.
 
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 
 #include <cmath>
 #include <map>

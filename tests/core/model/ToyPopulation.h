@@ -6,7 +6,7 @@
 
 #include "core/measure/MeasurementDefinition.h"
 #include "core/mesh/AnalyticShapes.h"
-#include "core/population/TrainingSet.h"
+#include "core/model/TrainingSet.h"
 
 #include <cmath>
 #include <random>

@@ -1,7 +1,7 @@
 // The hm08 landmarks, parts and measurement set on MakeHuman's real base mesh and on bodies
 // built from its real targets. Skips when ../shared/data/makehuman is absent.
 #include "core/measure/Measurer.h"
-#include "core/population/BodyMeasurements.h"
+#include "core/model/BodyMeasurements.h"
 #include "core/population/makehuman/Hm08Landmarks.h"
 #include "core/population/makehuman/Hm08MeasurementSet.h"
 #include "core/population/makehuman/MakeHumanImporter.h"

@@ -1,4 +1,4 @@
-#include "core/population/BodyMeasurements.h"
+#include "core/model/BodyMeasurements.h"
 
 #include <cctype>
 

@@ -1,7 +1,7 @@
 // The catalogue: unique names, every ANSUR-less or ISO-less entry deliberate, and ISO terms and
 // aliases that can only be read one way: each names one entry or one left and right pair,
 // never another entry's own name.
-#include "core/population/BodyMeasurements.h"
+#include "core/model/BodyMeasurements.h"
 
 #include <QtTest>
 
