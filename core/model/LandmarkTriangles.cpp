@@ -32,6 +32,13 @@ std::vector<LandmarkTriangle> landmarkTriangles(const Model& model) {
       t.longest = longest;
       t.others = {side(ends.first, apex), side(apex, ends.second)};
       if (t.others[0] < 0 || t.others[1] < 0) continue;
+      // Only a side that is the longest in some training body can be too long: for the others
+      // "flatter than any training body" says only that the row is outside the training sizes
+      // (an upper arm 7 mm longer against sleeve + lower arm than any of 80 bodies had), and
+      // moving its targets would miss them for nothing.
+      const Eigen::ArrayXd others =
+          training.col(t.others[0]).array().max(training.col(t.others[1]).array());
+      if (!(training.col(longest).array() >= others).any()) continue;
       t.flattest = std::min(
           (training.col(longest) - training.col(t.others[0]) - training.col(t.others[1])).maxCoeff(),
           0.0);

@@ -23,7 +23,8 @@ struct LandmarkTriangle {
 };
 
 // model: in, with its training measurements. Each triangle of the model's Euclidean
-// measurements, once with each of its sides as the longest.
+// measurements, once with each side that is the longest of the three in some training body
+// (for an arm: the sleeve outseam only).
 std::vector<LandmarkTriangle> landmarkTriangles(const Model& model);
 
 struct TargetAdjustment {

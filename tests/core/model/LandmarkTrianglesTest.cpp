@@ -37,19 +37,26 @@ Model armModel() {
 class LandmarkTrianglesTest : public QObject {
   Q_OBJECT
 private slots:
-  void findsEachSideOfATriangleAsTheLongest() {
+  // The sleeve is the longest side of every training arm; the arm lengths never are.
+  void findsTheSideThatIsTheLongestInTheTrainingBodies() {
     const Model m = armModel();
     const std::vector<LandmarkTriangle> t = landmarkTriangles(m);
-    QCOMPARE(t.size(), std::size_t(3));
-    for (const LandmarkTriangle& x : t) {
-      std::vector<int> sides{x.longest, x.others[0], x.others[1]};
-      std::sort(sides.begin(), sides.end());
-      QCOMPARE(sides, (std::vector<int>{0, 1, 2}));
-      QVERIFY(x.flattest <= 0.0);
-    }
-    const auto sleeve = std::find_if(t.begin(), t.end(), [](const auto& x) { return x.longest == 2; });
-    QVERIFY(sleeve != t.end());
-    QCOMPARE(sleeve->flattest, -2.0); // 608 - 340 - 270
+    QCOMPARE(t.size(), std::size_t(1));
+    QCOMPARE(t[0].longest, 2);
+    std::vector<int> others{t[0].others[0], t[0].others[1]};
+    std::sort(others.begin(), others.end());
+    QCOMPARE(others, (std::vector<int>{0, 1}));
+    QCOMPARE(t[0].flattest, -2.0); // 608 - 340 - 270
+  }
+
+  // An upper arm long against sleeve + lower arm (330 - 200 - 520 = -390, where the training
+  // bodies reach -490 at most) is a possible arm with a bent elbow (520 < 330 + 200): left alone.
+  // ANSUR II women's row 705 was moved so, and missed its sleeve by 13.5 mm.
+  void aLongArmLengthIsNoContradiction() {
+    const Model m = armModel();
+    std::vector<std::optional<double>> targets{330.0, 200.0, 520.0, 330.0, 1700.0};
+    QVERIFY(fitTargetsToTriangles(m, landmarkTriangles(m), targets).empty());
+    QCOMPARE(*targets[2], 520.0);
   }
 
   void movesAnImpossibleSleeveAndItsArmLengthsByEqualShares() {
