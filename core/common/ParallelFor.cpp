@@ -71,24 +71,17 @@ void parallelFor(int count, const std::function<void(int)>& work, const Parallel
     }
   }
 
-  // The calling thread reports progress; without a worker it runs the tasks itself.
+  // The calling thread reports progress; without a worker it runs the tasks itself and tells
+  // the progress once, at the end.
   std::exception_ptr progressError;
   if (pool.empty()) {
-    for (int i = 0; i < count; ++i) {
-      if (options.cancel.isCancelled() || (options.skipAfterFailure && i > firstFailure.load()))
-        break;
+    running = 1;
+    runTasks();
+    if (options.progress) {
       try {
-        work(i);
-      } catch (...) {
-        errors[static_cast<std::size_t>(i)] = std::current_exception();
-        firstFailure = std::min(firstFailure.load(), i);
-      }
-      if (!options.progress) continue;
-      try {
-        options.progress(i + 1, count);
+        options.progress(done, count);
       } catch (...) {
         progressError = std::current_exception();
-        break;
       }
     }
   } else {
