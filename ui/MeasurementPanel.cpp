@@ -33,6 +33,8 @@ QString groupTitle(MeasurementGroup g) {
     return QObject::tr("Circumferences");
   case MeasurementGroup::Breadths:
     return QObject::tr("Breadths");
+  case MeasurementGroup::Mass:
+    return QObject::tr("Weight");
   }
   return {};
 }
@@ -304,8 +306,10 @@ void MeasurementPanel::rebuild() {
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
   rows_.assign(std::size_t(session_.count()), nullptr);
-  for (const MeasurementGroup g : {MeasurementGroup::Heights, MeasurementGroup::Lengths,
-                                   MeasurementGroup::Circumferences, MeasurementGroup::Breadths}) {
+  // Weight first: with stature it is what designers set before anything else.
+  for (const MeasurementGroup g : {MeasurementGroup::Mass, MeasurementGroup::Heights,
+                                   MeasurementGroup::Lengths, MeasurementGroup::Circumferences,
+                                   MeasurementGroup::Breadths}) {
     bool any = false;
     for (int i = 0; i < session_.count(); ++i) {
       if (session_.definition(i).group != g) continue;

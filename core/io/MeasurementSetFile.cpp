@@ -54,6 +54,8 @@ MeasurementGroup defaultGroup(MeasurementKind kind) {
   case MeasurementKind::Euclidean:
   case MeasurementKind::Geodesic:
     return MeasurementGroup::Lengths;
+  case MeasurementKind::Mass:
+    return MeasurementGroup::Mass;
   }
   return MeasurementGroup::Lengths;
 }
@@ -74,7 +76,8 @@ MeasurementDefinition parseMeasurement(const JsonNode& node, const Resolver& res
   MeasurementDefinition m;
   m.name = node.get("name").asNonEmptyString();
   const MeasurementKind kind = *measurementKindFromString(
-      node.get("kind").asOneOf({"euclidean", "geodesic", "circumference", "composite", "height"}));
+      node.get("kind").asOneOf(
+          {"euclidean", "geodesic", "circumference", "composite", "height", "mass"}));
 
   switch (kind) {
   case MeasurementKind::Euclidean:
@@ -128,6 +131,12 @@ MeasurementDefinition parseMeasurement(const JsonNode& node, const Resolver& res
     m.shape = h;
     break;
   }
+  case MeasurementKind::Mass: {
+    node.allowOnly({"name", "label", "group", "ansur_column", "kind", "density"});
+    // Bodies are 900-1100 kg/m^3 (fat to lean); the range refuses a density in g/cm^3 or kg/L.
+    m.shape = MassDefinition{node.get("density").asNumber(500.0, 2000.0)};
+    break;
+  }
   }
 
   // Without a label, a name from the body measurement catalogue gets the catalogue's label.
@@ -137,7 +146,7 @@ MeasurementDefinition parseMeasurement(const JsonNode& node, const Resolver& res
   m.group = defaultGroup(kind);
   if (const auto group = node.find("group"))
     m.group = *measurementGroupFromString(
-        group->asOneOf({"heights", "lengths", "circumferences", "breadths"}));
+        group->asOneOf({"heights", "lengths", "circumferences", "breadths", "mass"}));
   if (const auto column = node.find("ansur_column")) m.ansurColumn = column->asString();
   return m;
 }
@@ -313,9 +322,11 @@ JsonValue measurementToJson(const MeasurementDefinition& m, const Namer& name) {
           JsonValue& paths = out.set("paths", JsonValue::array());
           for (const GeodesicDefinition& g : shape.paths)
             paths.push(JsonValue::array({name.vertex(g.from), name.vertex(g.to)}));
-        } else {
+        } else if constexpr (std::is_same_v<Shape, HeightDefinition>) {
           out.set("top", name.vertex(shape.top));
           if (shape.bottom >= 0) out.set("bottom", name.vertex(shape.bottom));
+        } else {
+          out.set("density", shape.density);
         }
       },
       m.shape);

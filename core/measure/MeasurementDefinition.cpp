@@ -1,13 +1,16 @@
 #include "core/measure/MeasurementDefinition.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string_view>
 #include <utility>
 
 namespace mensura {
 namespace {
-constexpr std::array kindNames{"euclidean", "geodesic", "circumference", "composite", "height"};
-constexpr std::array groupNames{"heights", "lengths", "circumferences", "breadths"};
+constexpr std::array kindNames{"euclidean", "geodesic", "circumference", "composite", "height",
+                               "mass"};
+constexpr std::array groupNames{"heights", "lengths", "circumferences", "breadths", "mass"};
 
 template <typename Enum, std::size_t N>
 std::optional<Enum> fromName(const std::array<const char*, N>& names, const std::string& text) {
@@ -31,6 +34,12 @@ int MeasurementSet::otherSideOf(int index) const {
     if (name.size() > from.size() && name.ends_with(from))
       return indexOf(name.substr(0, name.size() - from.size()) + std::string(to));
   return -1;
+}
+
+double lengthEquivalent(const MeasurementDefinition& measurement, double value) {
+  if (const auto* m = std::get_if<MassDefinition>(&measurement.shape))
+    return std::cbrt(std::max(value, 0.0) / m->kilogramsPerCubicMillimetre());
+  return value;
 }
 
 const char* toString(MeasurementKind kind) { return kindNames[static_cast<std::size_t>(kind)]; }

@@ -14,8 +14,8 @@
 
 namespace mensura {
 
-enum class MeasurementKind { Euclidean, Geodesic, Circumference, Composite, Height };
-enum class MeasurementGroup { Heights, Lengths, Circumferences, Breadths };
+enum class MeasurementKind { Euclidean, Geodesic, Circumference, Composite, Height, Mass };
+enum class MeasurementGroup { Heights, Lengths, Circumferences, Breadths, Mass };
 
 // Straight-line distance between two vertices.
 struct EuclideanDefinition {
@@ -50,9 +50,17 @@ struct HeightDefinition {
   int bottom = -1;
 };
 
+// Body mass (kg): the volume the whole mesh encloses (core/measure/EnclosedVolume.h) times a
+// uniform density. Needs a closed mesh; the one measurement whose value is not in mm.
+struct MassDefinition {
+  double density = 1000.0; // kg / m^3
+
+  double kilogramsPerCubicMillimetre() const { return density * 1e-9; }
+};
+
 using MeasurementShape = std::variant<EuclideanDefinition, GeodesicDefinition,
                                       CircumferenceDefinition, CompositeDefinition,
-                                      HeightDefinition>;
+                                      HeightDefinition, MassDefinition>;
 
 struct MeasurementDefinition {
   std::string name;        // stable identifier, ISO 7250 / ANSUR II style: "chest_circumference"
@@ -62,7 +70,13 @@ struct MeasurementDefinition {
   MeasurementShape shape;
 
   MeasurementKind kind() const { return static_cast<MeasurementKind>(shape.index()); }
+  bool isMass() const { return kind() == MeasurementKind::Mass; }
 };
+
+// A value as the length it stands for, in mm, so that misfits of lengths and masses add up:
+// a length is itself; a mass is the side of the cube of its volume, so that 1 % more mass counts
+// as a third of 1 % of that side (about 1.4 mm for 70 kg), as it does when a body grows evenly.
+double lengthEquivalent(const MeasurementDefinition& measurement, double value);
 
 struct BodyPart {
   std::string name;

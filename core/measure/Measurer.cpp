@@ -1,12 +1,14 @@
 #include "core/measure/Measurer.h"
 
 #include "core/measure/Circumference.h"
+#include "core/measure/EnclosedVolume.h"
 #include "core/measure/Geodesic.h"
 #include "core/measure/Height.h"
 #include "core/measure/PlaneSlice.h"
 #include "core/measure/SegmentGradient.h"
 #include "core/mesh/MeshTopology.h"
 
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -80,7 +82,9 @@ void Measurer::Impl::validate() {
                   std::to_string(g.to));
   };
   partDomains.resize(set.parts.size());
+  int masses = 0;
   for (const MeasurementDefinition& m : set.measurements) {
+    if (m.isMass() && ++masses > 1) fail(m, "a measurement set defines at most one body mass");
     std::visit(Overloaded{
                    [&](const EuclideanDefinition& d) {
                      checkVertex(m, d.from, "from");
@@ -95,6 +99,16 @@ void Measurer::Impl::validate() {
                    [&](const HeightDefinition& d) {
                      checkVertex(m, d.top, "top");
                      if (d.bottom != -1) checkVertex(m, d.bottom, "bottom");
+                   },
+                   [&](const MassDefinition& d) {
+                     if (!(d.density > 0.0) || !std::isfinite(d.density))
+                       fail(m, "the density must be a positive number");
+                     int open = 0;
+                     for (int e = 0; e < topology.edgeCount(); ++e)
+                       open += topology.isBoundaryEdge(e) ? 1 : 0;
+                     if (open > 0)
+                       fail(m, "a mass needs a closed mesh, and this one has " +
+                                   std::to_string(open) + " boundary edges");
                    },
                    [&](const CircumferenceDefinition& d) {
                      checkVertex(m, d.point, "point");
@@ -169,6 +183,12 @@ Linearisation Measurer::Impl::linearise(const MeasurementDefinition& m, const Ve
                         [&](const HeightDefinition& d) {
                           return heightLinearisation(v, set.up, d.top, d.bottom);
                         },
+                        [&](const MassDefinition& d) {
+                          // No segments: the energies take a mass whole (core/fit/MassEnergy.h).
+                          Linearisation lin;
+                          lin.value = d.kilogramsPerCubicMillimetre() * enclosedVolume(faces, v);
+                          return lin;
+                        },
                         [&](const CircumferenceDefinition& d) {
                           const VertexPlane plane{d.point, d.normal, d.normalAxis};
                           const CircumferenceHull hull = circumferenceHull(
@@ -237,6 +257,15 @@ VertexGradient Measurer::gradient(int index, const Vertices& vertices) const {
     const CircumferenceHull hull = circumferenceHull(
         impl_->domainOf(*c), vertices, plane.on(vertices), vertices.row(c->point).transpose());
     return circumferenceGradient(hull, vertices, plane);
+  }
+  if (const auto* mass = std::get_if<MassDefinition>(&m.shape)) {
+    Vertices dense;
+    enclosedVolumeGradient(impl_->faces, vertices.topRows(impl_->topology.vertexCount()), dense);
+    VertexGradient out;
+    out.reserve(std::size_t(dense.rows()));
+    for (Eigen::Index v = 0; v < dense.rows(); ++v)
+      out.emplace_back(int(v), mass->kilogramsPerCubicMillimetre() * dense.row(v).transpose());
+    return out;
   }
   return segmentLengthGradient(impl_->linearise(m, vertices), vertices);
 }

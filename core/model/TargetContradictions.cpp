@@ -26,6 +26,7 @@ int familyOf(MeasurementKind kind) {
   case MeasurementKind::Geodesic: return 1;
   case MeasurementKind::Circumference:
   case MeasurementKind::Composite: return 2;
+  case MeasurementKind::Mass: return 3; // the only one of its family: never compared
   }
   return -1;
 }

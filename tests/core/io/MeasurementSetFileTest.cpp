@@ -30,7 +30,8 @@ const char* const allKinds = R"({
      "part": "torso"},
     {"name": "tilted", "kind": "circumference", "point": 7, "normal_along": ["heel", "crown"]},
     {"name": "knee", "kind": "composite",
-     "paths": [["front", "left"], ["left", "back"], ["back", "right"], ["right", "front"]]}
+     "paths": [["front", "left"], ["left", "back"], ["back", "right"], ["right", "front"]]},
+    {"name": "body_mass", "kind": "mass", "density": 1012.5, "ansur_column": "weightkg"}
   ]
 })";
 
@@ -74,7 +75,7 @@ private slots:
       torso.push_back(i);
     torso.push_back(160);
     QCOMPARE(set.parts[0].faces, torso); // ranges merged, sorted and unique
-    QCOMPARE(set.measurements.size(), std::size_t{7});
+    QCOMPARE(set.measurements.size(), std::size_t{8});
 
     const MeasurementDefinition& stature = set.measurements[0];
     QCOMPARE(stature.kind(), MeasurementKind::Height);
@@ -115,6 +116,11 @@ private slots:
     QCOMPARE(knee.paths.size(), std::size_t{4});
     QCOMPARE(knee.paths[1].from, 10);
     QCOMPARE(knee.paths[1].to, 40);
+
+    const MeasurementDefinition& mass = set.measurements[7];
+    QCOMPARE(mass.kind(), MeasurementKind::Mass);
+    QCOMPARE(mass.group, MeasurementGroup::Mass);
+    QCOMPARE(std::get<MassDefinition>(mass.shape).density, 1012.5);
   }
 
   void roundTripsThroughTheWriter() {
@@ -136,6 +142,7 @@ private slots:
     QVERIFY(text.find("\"torso\": [\n      [100, 155],\n      160\n    ]") != std::string::npos);
     QVERIFY(text.find("\"to\": 55") != std::string::npos);
     QVERIFY(text.find("\"normal_along\": [\"heel\", \"crown\"]") != std::string::npos);
+    QVERIFY(text.find("\"density\": 1012.5") != std::string::npos);
   }
 
   void aSavedNormalReadsBackBitForBit() {
@@ -199,7 +206,7 @@ private slots:
     QTest::newRow("unknown kind")
         << QString::fromStdString(withMeasurement(R"({"name": "s", "kind": "volume"})"))
         << "set/measurements.json:5: \"measurements[0].kind\" must be one of euclidean, geodesic, "
-           "circumference, composite, height, not \"volume\"";
+           "circumference, composite, height, mass, not \"volume\"";
     QTest::newRow("missing kind")
         << QString::fromStdString(withMeasurement(R"({"name": "s"})"))
         << "set/measurements.json:5: \"measurements[0]\" is missing \"kind\"";
@@ -244,7 +251,15 @@ private slots:
         << QString::fromStdString(withMeasurement(
                R"({"name": "s", "kind": "height", "top": "crown", "group": "weights"})"))
         << "set/measurements.json:5: \"measurements[0].group\" must be one of heights, lengths, "
-           "circumferences, breadths, not \"weights\"";
+           "circumferences, breadths, mass, not \"weights\"";
+    // A density in g/cm^3 (1.01) instead of kg/m^3 is refused, not a body of a thousandth.
+    QTest::newRow("density in another unit")
+        << QString::fromStdString(withMeasurement(R"({"name": "m", "kind": "mass", "density": 1.01})"))
+        << "set/measurements.json:5: \"measurements[0].density\" must be between 500 and 2000, "
+           "not 1.01";
+    QTest::newRow("mass without density")
+        << QString::fromStdString(withMeasurement(R"({"name": "m", "kind": "mass"})"))
+        << "set/measurements.json:5: \"measurements[0]\" is missing \"density\"";
     QTest::newRow("duplicate name")
         << QString::fromStdString(
                withMeasurement("{\"name\": \"s\", \"kind\": \"height\", \"top\": \"crown\"},\n"

@@ -52,6 +52,7 @@ MeasurementSet cylinderSet() {
       define("height_floor", HeightDefinition{topCentre, -1}),
       define("height_between", HeightDefinition{at(6, 0), at(2, 5)}),
       define("circumference_tilted", CircumferenceDefinition{at(4, 0), {0.3, 1, 0.2}, {}, -1}),
+      define("mass", MassDefinition{1010.0}),
   };
   return set;
 }
@@ -85,7 +86,7 @@ private slots:
   void everyKindGivesItsAnalyticValue() {
     const TriangleMesh mesh = cappedCylinder(r, h, n, rings);
     const Measurer measurer(mesh.faces, cylinderSet());
-    QCOMPARE(measurer.count(), 9);
+    QCOMPARE(measurer.count(), 10);
     const Eigen::VectorXd v = measurer.measureAll(mesh.vertices);
     QVERIFY(std::abs(v[0] - std::hypot(2 * r, h)) < 1e-9);
     QVERIFY(std::abs(v[1] - h) < 1e-9);
@@ -98,6 +99,10 @@ private slots:
     const double tilted = liftedPolygonPerimeter(Eigen::Vector3d(0.3, 1, 0.2));
     QVERIFY2(std::abs(v[8] - tilted) < 1e-9, qPrintable(QString("%1 vs %2").arg(v[8]).arg(tilted)));
     QVERIFY(tilted > polygonPerimeter + 1); // the tilted slice is really different
+    // The prism over the n-gon, 1010 kg/m^3: n/2 r^2 sin(2 pi / n) h mm^3 at 1.01e-6 kg/mm^3.
+    const double prism = n / 2.0 * r * r * std::sin(2 * std::numbers::pi / n) * h;
+    QVERIFY(std::abs(v[9] - 1.01e-6 * prism) < 1e-12);
+    QVERIFY(measurer.linearise(9, mesh.vertices).segments.empty()); // energies take it whole
   }
 
   void linearisationSumsToTheValue() {
@@ -106,6 +111,7 @@ private slots:
     const Measurer measurer(mesh.faces, cylinderSet());
     for (int i = 0; i < measurer.count(); ++i) {
       const Linearisation lin = measurer.linearise(i, v);
+      if (measurer.set().measurements[std::size_t(i)].isMass()) continue; // no segments
       double sum = 0;
       for (const Segment& s : lin.segments)
         sum += lin.segmentLength(s, v);
@@ -219,6 +225,22 @@ private slots:
     expectInvalid(CircumferenceDefinition{0, {0, 1, 0}, {}, 0}, withBadPart);
     expectInvalid(CompositeDefinition{});
     expectInvalid(CompositeDefinition{{{0, 1}, {2, vertices}}});
+    expectInvalid(MassDefinition{0.0});
+    MeasurementSet withMass;
+    withMass.measurements.push_back(define("mass", MassDefinition{1000.0}));
+    expectInvalid(MassDefinition{1000.0}, withMass); // one body, one mass
+    // An open mesh encloses no volume: the mass is refused with the count of its boundary edges.
+    const TriangleMesh grid = flatGrid(4, 4, 10.0);
+    MeasurementSet massOnly;
+    massOnly.measurements.push_back(define("mass", MassDefinition{1000.0}));
+    try {
+      Measurer(grid.faces, massOnly);
+      QFAIL("no exception");
+    } catch (const std::invalid_argument& e) {
+      QVERIFY2(std::string(e.what()).find("closed mesh, and this one has 16 boundary edges") !=
+                   std::string::npos,
+               e.what());
+    }
   }
 
   void geodesicsBetweenSeparateComponentsAreRefused() {
