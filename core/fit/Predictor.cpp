@@ -1,6 +1,7 @@
 #include "core/fit/Predictor.h"
 
 #include "core/common/ThreadCpuTime.h"
+#include "core/fit/MassEnergy.h"
 #include "core/fit/MeasurementEnergy.h"
 #include "core/fit/PredictionParameterTable.h"
 #include "core/fit/ShapeSpaceFit.h"
@@ -109,19 +110,38 @@ struct Call {
       out.values(i) = out.linearisations.back().value;
       if (out.linearisations.back().defect != MeasurementDefect::None) ++out.defects;
     }
-    for (std::size_t g = 0; g < given.size(); ++g)
-      out.misfit += std::pow(out.values(given[g]) - givenValues[g], 2);
+    for (std::size_t g = 0; g < given.size(); ++g) {
+      const MeasurementDefinition& d = definition(given[g]);
+      out.misfit +=
+          std::pow(lengthEquivalent(d, out.values(given[g])) - lengthEquivalent(d, givenValues[g]), 2);
+    }
     return out;
   }
 
-  // E_m of the given targets from linearisations of (at least) the given measurements.
+  const MeasurementDefinition& definition(int i) const {
+    return model.measurementSet.measurements[std::size_t(i)];
+  }
+
+  // The term of the given body mass, if one is given (a set defines at most one).
+  std::optional<MassEnergy> massEnergy(EnergyWeighting weighting) const {
+    for (std::size_t g = 0; g < given.size(); ++g)
+      if (const auto* mass = std::get_if<MassDefinition>(&definition(given[g]).shape))
+        return MassEnergy(model.faces, *mass, givenValues[g], weighting);
+    return std::nullopt;
+  }
+
+  // E_m of the given targets from linearisations of (at least) the given measurements; a mass
+  // has no segments and is a term of its own (massEnergy).
   MeasurementEnergy energyOf(const std::vector<Linearisation>& all, const Vertices& at,
                              EnergyWeighting weighting) const {
     std::vector<Linearisation> lins;
-    lins.reserve(given.size());
-    for (const int i : given)
-      lins.push_back(all[std::size_t(i)]);
-    return MeasurementEnergy(lins, givenValues, at, weighting);
+    std::vector<double> values;
+    for (std::size_t g = 0; g < given.size(); ++g) {
+      if (definition(given[g]).isMass()) continue;
+      lins.push_back(all[std::size_t(given[g])]);
+      values.push_back(givenValues[g]);
+    }
+    return MeasurementEnergy(lins, values, at, weighting);
   }
 
   // Relinearises the given measurements at `at`; nullopt when one of them has a defect there,
@@ -271,11 +291,13 @@ Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const 
   std::shared_ptr<const Vertices> shape = start.shape;
   std::optional<MeasurementEnergy> energy =
       call.energyOf(start.measured.linearisations, *shape, weighting);
+  const std::optional<MassEnergy> mass = call.massEnergy(weighting);
   for (int r = 0; r < parameters.s && energy; ++r) {
     call.cancel.throwIfCancelled();
-    const ShapeSpaceFit stage(model->shapeSpace, scaled, *energy);
+    const ShapeSpaceFit stage(model->shapeSpace, scaled, *energy, mass ? &*mass : nullptr);
     TerminationCriteria stop = call.criteria;
-    stop.negligibleEnergy = energy->negligibleValue(parameters.relativeEnergyTolerance);
+    stop.negligibleEnergy = energy->negligibleValue(parameters.relativeEnergyTolerance) +
+                            (mass ? mass->negligibleValue(parameters.relativeEnergyTolerance) : 0.0);
     const Eigen::VectorXd before = z;
     const MinimiserReport done = stage.minimise(
         z, stop, bound, [&](int iteration, const Eigen::VectorXd& at, double e) {
@@ -375,9 +397,11 @@ Predictor::Impl::State Predictor::Impl::vertexStageWith(const Call& call, const 
   Vertices x = reference;
   std::optional<MeasurementEnergy> energy =
       call.energyOf(start.measured.linearisations, x, EnergyWeighting::Paper);
+  const std::optional<MassEnergy> mass = call.massEnergy(EnergyWeighting::Paper);
   for (int r = 0; r < parameters.s && energy; ++r) {
     call.cancel.throwIfCancelled();
-    const VertexFit stage(topology, smoothness, solver, *energy, reference, lambda);
+    const VertexFit stage(topology, smoothness, solver, *energy, reference, lambda,
+                          mass ? &*mass : nullptr);
     const auto observer = [&](int iteration, const Eigen::VectorXd& at, double e) {
       call.cancel.throwIfCancelled();
       if (!call.progress) return;
@@ -387,7 +411,8 @@ Predictor::Impl::State Predictor::Impl::vertexStageWith(const Call& call, const 
     };
     TerminationCriteria stop = call.criteria;
     stop.negligibleEnergy =
-        (1.0 - lambda) * energy->negligibleValue(parameters.relativeEnergyTolerance);
+        (1.0 - lambda) * (energy->negligibleValue(parameters.relativeEnergyTolerance) +
+                          (mass ? mass->negligibleValue(parameters.relativeEnergyTolerance) : 0.0));
     const Vertices before = x;
     const MinimiserReport done = solver ? stage.minimiseGaussNewton(x, stop, observer, call.cancel)
                                         : stage.minimiseLbfgs(x, stop, observer);

@@ -1,6 +1,7 @@
 #include "core/fit/ShapeSpaceFit.h"
 
 #include "core/common/MixedPrecision.h"
+#include "core/model/ScaledBasis.h"
 
 #include <Eigen/Cholesky>
 
@@ -35,8 +36,8 @@ ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const MeasurementEnergy& e
 }
 
 ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
-                             const MeasurementEnergy& energy)
-    : energy_(energy) {
+                             const MeasurementEnergy& energy, const MassEnergy* mass)
+    : energy_(energy), mass_(mass), space_(&space), scaled_(&scaled) {
   checkVertices(energy, space);
   if (scaled.rows() != space.mean.size() || scaled.cols() != space.sd.size())
     throw std::invalid_argument("ShapeSpaceFit: the scaled basis does not fit the shape space");
@@ -58,16 +59,38 @@ Vertices ShapeSpaceFit::positions(const Eigen::VectorXd& z) const {
   return p;
 }
 
+double ShapeSpaceFit::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd* gradient,
+                               Vertices& touched) const {
+  touched = positions(z);
+  Vertices g;
+  double e = gradient ? energy_.value(touched, g) : energy_.value(touched);
+  if (gradient) {
+    gradient->resize(rows_.cols());
+    multiplyTransposed(rows_.data(), rows_.rows(), rows_.cols(), g.data(), gradient->data());
+  }
+  if (mass_) {
+    const Vertices mesh = shapeFromNormalised(*space_, *scaled_, z);
+    if (gradient) {
+      Vertices gm;
+      e += mass_->value(mesh, gm);
+      Eigen::VectorXd gz(rows_.cols());
+      multiplyTransposed(scaled_->data(), scaled_->rows(), scaled_->cols(), gm.data(), gz.data());
+      *gradient += gz;
+    } else {
+      e += mass_->value(mesh);
+    }
+  }
+  return e;
+}
+
 double ShapeSpaceFit::energy(const Eigen::VectorXd& z) const {
-  return energy_.value(positions(z));
+  Vertices touched;
+  return evaluate(z, nullptr, touched);
 }
 
 double ShapeSpaceFit::energy(const Eigen::VectorXd& z, Eigen::VectorXd& gradient) const {
-  Vertices g;
-  const double e = energy_.value(positions(z), g);
-  gradient.resize(rows_.cols());
-  multiplyTransposed(rows_.data(), rows_.rows(), rows_.cols(), g.data(), gradient.data());
-  return e;
+  Vertices touched;
+  return evaluate(z, &gradient, touched);
 }
 
 Eigen::MatrixXd ShapeSpaceFit::curvature(const Eigen::VectorXd& z, double relativeDamping) const {
@@ -90,6 +113,14 @@ Eigen::MatrixXd ShapeSpaceFit::curvature(const Eigen::VectorXd& z, double relati
   }
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(rows_.cols(), rows_.cols());
   h.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), 2.0);
+  if (mass_) { // its one dense row, dr/dz = B^T dr/dX
+    Vertices dr;
+    mass_->residual(shapeFromNormalised(*space_, *scaled_, z), &dr);
+    Eigen::VectorXd rowMass(rows_.cols());
+    multiplyTransposed(scaled_->data(), scaled_->rows(), scaled_->cols(), dr.data(),
+                       rowMass.data());
+    h.selfadjointView<Eigen::Lower>().rankUpdate(rowMass, 2.0);
+  }
   const double largest = h.diagonal().maxCoeff();
   h.diagonal().array() += largest > 0.0 ? relativeDamping * largest : 1.0;
   return h.selfadjointView<Eigen::Lower>();
@@ -97,7 +128,7 @@ Eigen::MatrixXd ShapeSpaceFit::curvature(const Eigen::VectorXd& z, double relati
 
 MinimiserReport ShapeSpaceFit::minimise(Eigen::VectorXd& z, const TerminationCriteria& criteria,
                                         double bound, const IterationObserver& observer) const {
-  if (energy_.empty()) return {0, 0.0};
+  if (energy_.empty() && !mass_) return {0, 0.0};
   if (!(bound > 0.0)) throw std::invalid_argument("ShapeSpaceFit: the bound must be positive");
   const auto clamp = [bound](const Eigen::VectorXd& v) -> Eigen::VectorXd {
     return v.cwiseMax(-bound).cwiseMin(bound);
@@ -139,13 +170,11 @@ MinimiserReport ShapeSpaceFit::minimise(Eigen::VectorXd& z, const TerminationCri
     const MinimiserReport report = minimiseLbfgs(
         [&](const Eigen::VectorXd& at, Eigen::VectorXd& g) {
           const Eigen::VectorXd w = unclamped(at);
-          const Vertices p = positions(clamp(w));
-          Vertices gp;
-          const double e = energy_.value(p, gp);
+          Vertices p;
+          Eigen::VectorXd gz;
+          const double e = evaluate(clamp(w), &gz, p);
           if (testLengths) evaluated = energy_.lengths(p);
           evaluatedEnergy = e;
-          Eigen::VectorXd gz(rows_.cols());
-          multiplyTransposed(rows_.data(), rows_.rows(), rows_.cols(), gp.data(), gz.data());
           Eigen::VectorXd gf(n);
           for (Eigen::Index a = 0; a < n; ++a) { // zero along components past their bound
             const Eigen::Index i = free[std::size_t(a)];

@@ -6,6 +6,7 @@
 // dE/dP_T. Optimising z rather than W gives every component the same prior scale, which is
 // also the scale of the clamp at +-l.
 
+#include "core/fit/MassEnergy.h"
 #include "core/fit/MeasurementEnergy.h"
 #include "core/fit/Minimiser.h"
 #include "core/model/Model.h"
@@ -21,9 +22,11 @@ public:
   // space, energy: in, must outlive this object. scaled: in, scaledBasis(space), read here
   // only; the form without it gathers from the column-major basis (slower, for one-off use
   // and tests). Either way the rows are kept in float.
+  // mass: in, optional, a body-mass target added to E_m; it reads the whole mesh, so each
+  // evaluation then reconstructs all vertices from `scaled` (a few ms, against microseconds).
   ShapeSpaceFit(const ShapeSpace& space, const MeasurementEnergy& energy);
   ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
-                const MeasurementEnergy& energy);
+                const MeasurementEnergy& energy, const MassEnergy* mass = nullptr);
 
   double energy(const Eigen::VectorXd& z) const;
   double energy(const Eigen::VectorXd& z, Eigen::VectorXd& gradient) const;
@@ -61,7 +64,14 @@ public:
   static constexpr double kPreconditionerDamping = 1e-11;
 
 private:
+  // E_m plus the mass term at z and, when `gradient` is not null, its gradient in z.
+  // touched: out, the touched vertices' positions, for the length test.
+  double evaluate(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, Vertices& touched) const;
+
   const MeasurementEnergy& energy_;
+  const MassEnergy* mass_ = nullptr;
+  const ShapeSpace* space_ = nullptr;
+  const ScaledBasis* scaled_ = nullptr; // set with mass_
   // 3T x k: rows of A diag(sd) at the touched vertices, x y z per vertex; float as the
   // ScaledBasis is (products accumulate in double, core/common/MixedPrecision.h)
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_;

@@ -27,9 +27,9 @@ Vertices unflatten(const Eigen::VectorXd& x) {
 
 VertexFit::VertexFit(const MeshTopology& topology, const SmoothnessEnergy& smoothness,
                      const SmoothnessSolver* solver, const MeasurementEnergy& energy,
-                     const Vertices& reference, double lambda)
+                     const Vertices& reference, double lambda, const MassEnergy* mass)
     : topology_(topology), smoothness_(smoothness), solver_(solver), energy_(energy),
-      reference_(reference), lambda_(lambda) {
+      reference_(reference), lambda_(lambda), mass_(mass) {
   if (!(lambda >= 0.0 && lambda < 1.0)) throw std::invalid_argument("lambda must be in [0, 1)");
   if (reference.rows() != smoothness.vertexCount())
     throw std::invalid_argument("VertexFit: the reference shape has the wrong vertex count");
@@ -37,16 +37,22 @@ VertexFit::VertexFit(const MeshTopology& topology, const SmoothnessEnergy& smoot
 
 double VertexFit::energy(const Vertices& x) const {
   const Vertices d = x - reference_;
-  return (1.0 - lambda_) * energy_.value(energy_.gather(x)) + lambda_ * smoothness_.value(d);
+  const double em = energy_.value(energy_.gather(x)) + (mass_ ? mass_->value(x) : 0.0);
+  return (1.0 - lambda_) * em + lambda_ * smoothness_.value(d);
 }
 
 double VertexFit::energy(const Vertices& x, Vertices& gradient) const {
   const Vertices d = x - reference_;
   Vertices compact;
-  const double em = energy_.value(energy_.gather(x), compact);
+  double em = energy_.value(energy_.gather(x), compact);
   const double es = smoothness_.value(d, gradient);
   gradient *= lambda_;
   energy_.scatterAdd((1.0 - lambda_) * compact, gradient);
+  if (mass_) {
+    Vertices gm;
+    em += mass_->value(x, gm);
+    gradient += (1.0 - lambda_) * gm;
+  }
   return (1.0 - lambda_) * em + lambda_ * es;
 }
 
@@ -92,6 +98,7 @@ public:
     const auto& terms = energy_.terms();
     for (std::size_t e = 0; e < terms.size(); ++e)
       if (terms[e].guard && assumeActive[e]) residuals_[e].dd = terms[e].guardScale * terms[e].axis;
+    if (fit.mass_) fit.mass_->residual(x, &massRow_);
     chooseDamping();
     chooseRegion();
     factoriseLocal();
@@ -115,6 +122,7 @@ public:
         out.row(mesh[std::size_t(t.vertex[std::size_t(k)])]) +=
             (t.weight[std::size_t(k)] * y) * residuals_[e].dd.transpose();
     }
+    if (massRow_.rows() > 0) out += (2.0 * (1.0 - lambda) * dot(massRow_, v)) * massRow_;
   }
 
   // B r: the local system solved on the touched vertices, zero elsewhere.
@@ -202,6 +210,7 @@ private:
   const VertexFit& fit_;
   const MeasurementEnergy& energy_;
   std::vector<MeasurementEnergy::Residual> residuals_;
+  Vertices massRow_; // dr/dX of the mass term over the whole mesh, or empty
   double damping_ = 0.0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> local_;
   std::vector<int> region_;      // mesh vertices of the local solve
@@ -214,7 +223,7 @@ MinimiserReport VertexFit::minimiseGaussNewton(Vertices& x, const TerminationCri
                                                const IterationObserver& observer,
                                                const CancellationToken& cancel,
                                                const GaussNewtonSettings& settings) const {
-  if (energy_.empty() && lambda_ == 0.0) return {0, 0.0};
+  if (energy_.empty() && !mass_ && lambda_ == 0.0) return {0, 0.0};
   Vertices gradient;
   double e = energy(x, gradient);
   Termination termination(criteria, e);

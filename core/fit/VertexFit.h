@@ -19,6 +19,7 @@
 // each part is solved where it lives, and a handful of CG iterations converge a step.
 
 #include "core/common/Cancellation.h"
+#include "core/fit/MassEnergy.h"
 #include "core/fit/MeasurementEnergy.h"
 #include "core/fit/Minimiser.h"
 #include "core/fit/SmoothnessEnergy.h"
@@ -36,10 +37,13 @@ struct GaussNewtonSettings {
 class VertexFit {
 public:
   // topology, smoothness, solver, energy, reference: in, must outlive this object; solver
-  // may be null when only minimiseLbfgs() is used. lambda: in, [0, 1).
+  // may be null when only minimiseLbfgs() is used. lambda: in, [0, 1). mass: in, optional, a
+  // body-mass target weighed as E_m is; its Gauss-Newton term is one dense rank-one update of
+  // H, applied matrix-free (CG absorbs it in an iteration or two) and left out of the local
+  // solve, which would otherwise span the whole mesh.
   VertexFit(const MeshTopology& topology, const SmoothnessEnergy& smoothness,
             const SmoothnessSolver* solver, const MeasurementEnergy& energy,
-            const Vertices& reference, double lambda);
+            const Vertices& reference, double lambda, const MassEnergy* mass = nullptr);
 
   double energy(const Vertices& x) const;
   double energy(const Vertices& x, Vertices& gradient) const;
@@ -61,6 +65,7 @@ private:
   const MeasurementEnergy& energy_;
   const Vertices& reference_;
   double lambda_;
+  const MassEnergy* mass_;
 };
 
 } // namespace mensura

@@ -1,4 +1,5 @@
 mensura_add_test(MeasurementEnergyTest SOURCES MeasurementEnergyTest.cpp FitTestSupport.h)
+mensura_add_test(MassEnergyTest SOURCES MassEnergyTest.cpp FitTestSupport.h)
 mensura_add_test(SmoothnessEnergyTest SOURCES SmoothnessEnergyTest.cpp)
 mensura_add_test(SmoothnessSolverTest SOURCES SmoothnessSolverTest.cpp)
 mensura_add_test(MinimiserTest SOURCES MinimiserTest.cpp)

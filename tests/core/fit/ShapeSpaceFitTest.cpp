@@ -1,6 +1,8 @@
 #include "core/fit/ShapeSpaceFit.h"
 
 #include "FitTestSupport.h"
+#include "core/measure/EnclosedVolume.h"
+#include "core/model/ScaledBasis.h"
 #include "core/model/ShapeSpace.h"
 
 #include <QtTest>
@@ -241,6 +243,59 @@ private slots:
     for (Eigen::Index i = 0; i < g.size(); ++i)
       if (std::abs(bounded(i)) < l || g(i) * bounded(i) > 0.0)
         QVERIFY2(std::abs(g(i)) < 1e-4 * g0.norm(), qPrintable(QString::number(g(i))));
+  }
+
+  // Stature, waist and a body mass pin the three modes as stature, waist and hip do: the mass
+  // term's gradient (through the whole basis) against central differences, then the fit.
+  void findsTheKnownShapeFromStatureWaistAndMass() {
+    const KnownSpace k;
+    MeasurementSet set = threeModeMeasurements();
+    std::erase_if(set.measurements, [](const MeasurementDefinition& m) { return m.name == "hip"; });
+    const Measurer measurer(k.base.faces, set);
+    const Vertices target = k.shapeWith({1.0, -0.5, 0.8});
+    const Eigen::VectorXd goal = measurer.measureAll(target);
+    const MassDefinition density{1010.0};
+    const double kg = density.kilogramsPerCubicMillimetre() * enclosedVolume(k.base.faces, target);
+    const MassEnergy mass(k.base.faces, density, kg, EnergyWeighting::PerMeasurement);
+    const ScaledBasis scaled = scaledBasis(k.space);
+
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(k.space.sd.size());
+    TerminationCriteria criteria;
+    criteria.maxIterations = 200;
+    for (int r = 0; r < 5; ++r) {
+      const Vertices at = shapeOf(k.space, z);
+      std::vector<Linearisation> lins;
+      for (int i = 0; i < measurer.count(); ++i)
+        lins.push_back(measurer.linearise(i, at));
+      const MeasurementEnergy energy(lins, {goal.data(), goal.data() + goal.size()}, at,
+                                     EnergyWeighting::PerMeasurement);
+      const ShapeSpaceFit fit(k.space, scaled, energy, &mass);
+      if (r == 0) {
+        Eigen::VectorXd at0(3), analytic;
+        at0 << 0.3, -0.7, 0.2;
+        fit.energy(at0, analytic);
+        Eigen::VectorXd numeric(3);
+        for (Eigen::Index i = 0; i < 3; ++i) {
+          Eigen::VectorXd up = at0, down = at0;
+          up(i) += 1e-6;
+          down(i) -= 1e-6;
+          numeric(i) = (fit.energy(up) - fit.energy(down)) / 2e-6;
+        }
+        QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-5,
+                 qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
+        // Without the mass the energy is E_m alone: the mass term is what it adds.
+        const ShapeSpaceFit without(k.space, scaled, energy);
+        QVERIFY(std::abs(fit.energy(at0) - without.energy(at0) -
+                         mass.value(shapeFromNormalised(k.space, scaled, at0))) <
+                1e-9 * fit.energy(at0));
+      }
+      fit.minimise(z, criteria);
+    }
+    const Vertices found = shapeOf(k.space, z);
+    QVERIFY2(std::abs(mass.massOf(found) / kg - 1.0) < 1e-4,
+             qPrintable(QString::number(mass.massOf(found) / kg - 1.0)));
+    QVERIFY2((found - target).rowwise().norm().maxCoeff() < 1.0,
+             qPrintable(QString::number((found - target).rowwise().norm().maxCoeff())));
   }
 
   void nothingToFitIsANoOp() {

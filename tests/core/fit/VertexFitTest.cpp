@@ -1,6 +1,7 @@
 #include "core/fit/VertexFit.h"
 
 #include "FitTestSupport.h"
+#include "core/measure/EnclosedVolume.h"
 
 #include <QtTest>
 
@@ -76,6 +77,49 @@ private slots:
       const bool stiff = m.kind() == MeasurementKind::Euclidean || m.kind() == MeasurementKind::Height;
       QVERIFY2(error < (stiff ? 1e-3 : 0.5), qPrintable(QString::fromStdString(m.name) + ": " +
                                                           QString::number(error)));
+    }
+  }
+
+  // A body mass 0.8 % above the toy's (its other targets alone add 0.1-0.5 %), with every
+  // other target: both solvers meet it with the rest, and the mass term's gradient agrees with
+  // central differences.
+  void meetsABodyMass() {
+    const Problem p(1000);
+    const MassDefinition density{1010.0};
+    const double now = density.kilogramsPerCubicMillimetre() *
+                       enclosedVolume(p.toy.mesh.faces, p.toy.mesh.vertices);
+    const MassEnergy mass(p.toy.mesh.faces, density, 1.008 * now, EnergyWeighting::Paper);
+    {
+      const MeasurementEnergy energy = p.energyAt(p.toy.mesh.vertices);
+      const VertexFit fit(p.topology, p.smoothness, &p.solver, energy, p.toy.mesh.vertices, 0.1,
+                          &mass);
+      Vertices x = p.toy.mesh.vertices + test::randomDisplacement(p.toy.mesh.vertices.rows(), 4);
+      Vertices analytic;
+      fit.energy(x, analytic);
+      const Vertices numeric =
+          test::numericGradient([&](const Vertices& v) { return fit.energy(v); }, x, 1e-4);
+      QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-6,
+               qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
+    }
+    for (const bool gaussNewton : {true, false}) {
+      Vertices x = p.toy.mesh.vertices;
+      for (int r = 0; r < 3; ++r) {
+        const MeasurementEnergy energy = p.energyAt(x);
+        const VertexFit fit(p.topology, p.smoothness, &p.solver, energy, p.toy.mesh.vertices,
+                            0.1, &mass);
+        TerminationCriteria criteria;
+        criteria.maxIterations = 2000;
+        if (gaussNewton)
+          fit.minimiseGaussNewton(x, criteria);
+        else
+          fit.minimiseLbfgs(x, criteria);
+      }
+      const double error = mass.massOf(x) / (1.008 * now) - 1.0;
+      QVERIFY2(std::abs(error) < 1e-4, qPrintable(QString("%1: %2").arg(gaussNewton).arg(error)));
+      const Eigen::VectorXd achieved = p.toy.measurer->measureAll(x);
+      for (int i = 0; i < achieved.size(); ++i)
+        QVERIFY2(std::abs(achieved(i) / p.goal[std::size_t(i)] - 1.0) < 2e-3,
+                 qPrintable(QString::fromStdString(p.toy.set.measurements[std::size_t(i)].name)));
     }
   }
 

@@ -1,0 +1,51 @@
+#include "core/fit/MassEnergy.h"
+
+#include "core/measure/EnclosedVolume.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mensura {
+
+MassEnergy::MassEnergy(const Faces& faces, const MassDefinition& mass, double targetKg,
+                       EnergyWeighting weighting)
+    : faces_(faces), kgPerMm3_(mass.kilogramsPerCubicMillimetre()), targetKg_(targetKg) {
+  if (!(targetKg > 0.0) || !(kgPerMm3_ > 0.0))
+    throw std::invalid_argument("MassEnergy: the target mass and the density must be positive");
+  targetSide_ = std::cbrt(targetKg / kgPerMm3_);
+  scale_ = weighting == EnergyWeighting::PerMeasurement ? 1.0 / (2.0 * targetSide_) : 1.0;
+}
+
+double MassEnergy::massOf(const Vertices& mesh) const {
+  return kgPerMm3_ * enclosedVolume(faces_, mesh);
+}
+
+double MassEnergy::residual(const Vertices& mesh, Vertices* gradient) const {
+  // c^2 = V^(2/3); a body turned inside out (V <= 0) is as far as a body of no volume.
+  const double volume = std::max(enclosedVolume(faces_, mesh), 0.0);
+  const double side = std::cbrt(volume);
+  if (gradient) {
+    enclosedVolumeGradient(faces_, mesh, *gradient);
+    // d(c^2)/dV = (2/3) V^(-1/3); at V = 0 the derivative is unbounded, so no step is taken.
+    *gradient *= side > 0.0 ? scale_ * 2.0 / (3.0 * side) : 0.0;
+  }
+  return scale_ * (side * side - targetSide_ * targetSide_);
+}
+
+double MassEnergy::value(const Vertices& mesh) const {
+  const double r = residual(mesh);
+  return r * r;
+}
+
+double MassEnergy::value(const Vertices& mesh, Vertices& gradient) const {
+  const double r = residual(mesh, &gradient);
+  gradient *= 2.0 * r;
+  return r * r;
+}
+
+double MassEnergy::negligibleValue(double relativeLengthError) const {
+  const double r = 2.0 * relativeLengthError * targetSide_ * targetSide_ * scale_;
+  return r * r;
+}
+
+} // namespace mensura
