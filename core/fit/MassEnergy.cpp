@@ -20,16 +20,22 @@ double MassEnergy::massOf(const Vertices& mesh) const {
   return kgPerMm3_ * enclosedVolume(faces_, mesh);
 }
 
-double MassEnergy::residual(const Vertices& mesh, Vertices* gradient) const {
+double MassEnergy::residualOfVolume(double volume, double* derivative) const {
   // c^2 = V^(2/3); a body turned inside out (V <= 0) is as far as a body of no volume.
-  const double volume = std::max(enclosedVolume(faces_, mesh), 0.0);
-  const double side = std::cbrt(volume);
+  const double side = std::cbrt(std::max(volume, 0.0));
+  // d(c^2)/dV = (2/3) V^(-1/3); at V = 0 it is unbounded, so no step is taken.
+  if (derivative) *derivative = side > 0.0 ? scale_ * 2.0 / (3.0 * side) : 0.0;
+  return scale_ * (side * side - targetSide_ * targetSide_);
+}
+
+double MassEnergy::residual(const Vertices& mesh, Vertices* gradient) const {
+  double dr = 0.0;
+  const double r = residualOfVolume(enclosedVolume(faces_, mesh), &dr);
   if (gradient) {
     enclosedVolumeGradient(faces_, mesh, *gradient);
-    // d(c^2)/dV = (2/3) V^(-1/3); at V = 0 the derivative is unbounded, so no step is taken.
-    *gradient *= side > 0.0 ? scale_ * 2.0 / (3.0 * side) : 0.0;
+    *gradient *= dr;
   }
-  return scale_ * (side * side - targetSide_ * targetSide_);
+  return r;
 }
 
 double MassEnergy::value(const Vertices& mesh) const {

@@ -22,11 +22,15 @@ public:
 
   // r at `mesh` (all vertices) and, when `gradient` is not null, dr/dX (resized to mesh).
   double residual(const Vertices& mesh, Vertices* gradient = nullptr) const;
+  // r for an enclosed volume (mm^3) and, when `derivative` is not null, dr/dV: for stage 1,
+  // which holds V linear in the PCA weights at each linearisation.
+  double residualOfVolume(double volume, double* derivative = nullptr) const;
   // r^2, and d(r^2)/dX.
   double value(const Vertices& mesh) const;
   double value(const Vertices& mesh, Vertices& gradient) const;
 
   double massOf(const Vertices& mesh) const; // kg
+  const Faces& faces() const { return faces_; }
   double targetKg() const { return targetKg_; }
 
   // As MeasurementEnergy::negligibleValue: r^2 when c is off c_t by relativeLengthError of c_t.

@@ -294,7 +294,8 @@ Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const 
   const std::optional<MassEnergy> mass = call.massEnergy(weighting);
   for (int r = 0; r < parameters.s && energy; ++r) {
     call.cancel.throwIfCancelled();
-    const ShapeSpaceFit stage(model->shapeSpace, scaled, *energy, mass ? &*mass : nullptr);
+    const ShapeSpaceFit stage = mass ? ShapeSpaceFit(model->shapeSpace, scaled, *energy, *mass, z)
+                                     : ShapeSpaceFit(model->shapeSpace, scaled, *energy);
     TerminationCriteria stop = call.criteria;
     stop.negligibleEnergy = energy->negligibleValue(parameters.relativeEnergyTolerance) +
                             (mass ? mass->negligibleValue(parameters.relativeEnergyTolerance) : 0.0);

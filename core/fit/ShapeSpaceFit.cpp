@@ -1,6 +1,7 @@
 #include "core/fit/ShapeSpaceFit.h"
 
 #include "core/common/MixedPrecision.h"
+#include "core/measure/EnclosedVolume.h"
 #include "core/model/ScaledBasis.h"
 
 #include <Eigen/Cholesky>
@@ -36,8 +37,24 @@ ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const MeasurementEnergy& e
 }
 
 ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
-                             const MeasurementEnergy& energy, const MassEnergy* mass)
-    : energy_(energy), mass_(mass), space_(&space), scaled_(&scaled) {
+                             const MeasurementEnergy& energy, const MassEnergy& mass,
+                             const Eigen::VectorXd& at)
+    : ShapeSpaceFit(space, scaled, energy) {
+  if (at.size() != scaled.cols())
+    throw std::invalid_argument("ShapeSpaceFit: the mass's weights do not fit the shape space");
+  mass_ = &mass;
+  massAt_ = at;
+  const Vertices mesh = shapeFromNormalised(space, scaled, at);
+  volumeAt_ = enclosedVolume(mass.faces(), mesh);
+  Vertices dv;
+  enclosedVolumeGradient(mass.faces(), mesh, dv);
+  volumeSlope_.resize(scaled.cols());
+  multiplyTransposed(scaled.data(), scaled.rows(), scaled.cols(), dv.data(), volumeSlope_.data());
+}
+
+ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
+                             const MeasurementEnergy& energy)
+    : energy_(energy) {
   checkVertices(energy, space);
   if (scaled.rows() != space.mean.size() || scaled.cols() != space.sd.size())
     throw std::invalid_argument("ShapeSpaceFit: the scaled basis does not fit the shape space");
@@ -69,18 +86,19 @@ double ShapeSpaceFit::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd* gradie
     multiplyTransposed(rows_.data(), rows_.rows(), rows_.cols(), g.data(), gradient->data());
   }
   if (mass_) {
-    const Vertices mesh = shapeFromNormalised(*space_, *scaled_, z);
-    if (gradient) {
-      Vertices gm;
-      e += mass_->value(mesh, gm);
-      Eigen::VectorXd gz(rows_.cols());
-      multiplyTransposed(scaled_->data(), scaled_->rows(), scaled_->cols(), gm.data(), gz.data());
-      *gradient += gz;
-    } else {
-      e += mass_->value(mesh);
-    }
+    Eigen::VectorXd dr;
+    const double r = massResidual(z, gradient ? &dr : nullptr);
+    e += r * r;
+    if (gradient) *gradient += 2.0 * r * dr;
   }
   return e;
+}
+
+double ShapeSpaceFit::massResidual(const Eigen::VectorXd& z, Eigen::VectorXd* gradient) const {
+  double drdv = 0.0;
+  const double r = mass_->residualOfVolume(volumeAt_ + volumeSlope_.dot(z - massAt_), &drdv);
+  if (gradient) *gradient = drdv * volumeSlope_;
+  return r;
 }
 
 double ShapeSpaceFit::energy(const Eigen::VectorXd& z) const {
@@ -113,12 +131,9 @@ Eigen::MatrixXd ShapeSpaceFit::curvature(const Eigen::VectorXd& z, double relati
   }
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(rows_.cols(), rows_.cols());
   h.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), 2.0);
-  if (mass_) { // its one dense row, dr/dz = B^T dr/dX
-    Vertices dr;
-    mass_->residual(shapeFromNormalised(*space_, *scaled_, z), &dr);
-    Eigen::VectorXd rowMass(rows_.cols());
-    multiplyTransposed(scaled_->data(), scaled_->rows(), scaled_->cols(), dr.data(),
-                       rowMass.data());
+  if (mass_) { // its one dense row dr/dz
+    Eigen::VectorXd rowMass;
+    massResidual(z, &rowMass);
     h.selfadjointView<Eigen::Lower>().rankUpdate(rowMass, 2.0);
   }
   const double largest = h.diagonal().maxCoeff();

@@ -22,11 +22,17 @@ public:
   // space, energy: in, must outlive this object. scaled: in, scaledBasis(space), read here
   // only; the form without it gathers from the column-major basis (slower, for one-off use
   // and tests). Either way the rows are kept in float.
-  // mass: in, optional, a body-mass target added to E_m; it reads the whole mesh, so each
-  // evaluation then reconstructs all vertices from `scaled` (a few ms, against microseconds).
   ShapeSpaceFit(const ShapeSpace& space, const MeasurementEnergy& energy);
   ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
-                const MeasurementEnergy& energy, const MassEnergy* mass = nullptr);
+                const MeasurementEnergy& energy);
+  // With a body-mass target added to E_m (mass: in, must outlive this object), its volume
+  // linearised at the weights `at` as the segments are: V(z) = V(at) + (B^T dV/dX)(z - at).
+  // The exact volume would rebuild the whole mesh at every evaluation (a stage 1 of 250
+  // iterations took 1.1 s instead of 0.1 s); linear, an evaluation costs O(k), and the
+  // relinearisations and stage 2 take up the cubic rest.
+  ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
+                const MeasurementEnergy& energy, const MassEnergy& mass,
+                const Eigen::VectorXd& at);
 
   double energy(const Eigen::VectorXd& z) const;
   double energy(const Eigen::VectorXd& z, Eigen::VectorXd& gradient) const;
@@ -67,11 +73,14 @@ private:
   // E_m plus the mass term at z and, when `gradient` is not null, its gradient in z.
   // touched: out, the touched vertices' positions, for the length test.
   double evaluate(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, Vertices& touched) const;
+  // The mass term's residual at z and dr/dz (k).
+  double massResidual(const Eigen::VectorXd& z, Eigen::VectorXd* gradient) const;
 
   const MeasurementEnergy& energy_;
   const MassEnergy* mass_ = nullptr;
-  const ShapeSpace* space_ = nullptr;
-  const ScaledBasis* scaled_ = nullptr; // set with mass_
+  double volumeAt_ = 0.0;        // V at massAt_
+  Eigen::VectorXd massAt_;       // the weights the volume is linearised at
+  Eigen::VectorXd volumeSlope_;  // dV/dz there
   // 3T x k: rows of A diag(sd) at the touched vertices, x y z per vertex; float as the
   // ScaledBasis is (products accumulate in double, core/common/MixedPrecision.h)
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_;

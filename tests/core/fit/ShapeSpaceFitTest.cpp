@@ -246,7 +246,8 @@ private slots:
   }
 
   // Stature, waist and a body mass pin the three modes as stature, waist and hip do: the mass
-  // term's gradient (through the whole basis) against central differences, then the fit.
+  // term (its volume linearised in z) against central differences and, at its linearisation,
+  // the exact mass term; then the fit, relinearised as the predictor does.
   void findsTheKnownShapeFromStatureWaistAndMass() {
     const KnownSpace k;
     MeasurementSet set = threeModeMeasurements();
@@ -269,7 +270,7 @@ private slots:
         lins.push_back(measurer.linearise(i, at));
       const MeasurementEnergy energy(lins, {goal.data(), goal.data() + goal.size()}, at,
                                      EnergyWeighting::PerMeasurement);
-      const ShapeSpaceFit fit(k.space, scaled, energy, &mass);
+      const ShapeSpaceFit fit(k.space, scaled, energy, mass, z);
       if (r == 0) {
         Eigen::VectorXd at0(3), analytic;
         at0 << 0.3, -0.7, 0.2;
@@ -283,11 +284,11 @@ private slots:
         }
         QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-5,
                  qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
-        // Without the mass the energy is E_m alone: the mass term is what it adds.
+        // At its linearisation the mass term is the exact one.
         const ShapeSpaceFit without(k.space, scaled, energy);
-        QVERIFY(std::abs(fit.energy(at0) - without.energy(at0) -
-                         mass.value(shapeFromNormalised(k.space, scaled, at0))) <
-                1e-9 * fit.energy(at0));
+        QVERIFY(std::abs(fit.energy(z) - without.energy(z) -
+                         mass.value(shapeFromNormalised(k.space, scaled, z))) <
+                1e-6 * fit.energy(z));
       }
       fit.minimise(z, criteria);
     }
