@@ -17,7 +17,8 @@ with the ANSUR II column that measures the same thing (so an ANSUR row can be pr
 directly) and the terms of ISO 8559-1 (garment sizing) and ISO 7250-1 (technological design)
 where they measure the same thing or nearly; the last column says how Mensura takes it, and so
 where its landmark differs from the standard's (the waist at the navel, as ANSUR II takes it).
-All lengths are in millimetres.
+All lengths are in millimetres; the body mass is in kilograms (ANSUR II records weightkg in units
+of 0.1 kg, which Mensura converts).
 
 A targets file (`mensura-cli predict --measurements`) may name a measurement by its name or by
 any of its ISO terms or the other names listed, in any case and spacing: `"hip girth"`,

@@ -74,9 +74,11 @@ Targets parseMeasurementTargets(const JsonDocument& doc, const MeasurementSet& s
                 " (or their ISO 8559-1 / ISO 7250-1 names, see mensura-cli measurements)");
     if (node.type() != JsonValue::Type::Number)
       node.fail("must be a number (in " + units + "), not " + toString(node.type()));
-    const double mm = node.asNumber() * toMm;
     for (const int i : indices) {
-      if (const std::string why = targetRangeProblem(mm, i, statistics); !why.empty()) node.fail(why);
+      const bool mass = set.measurements[std::size_t(i)].isMass();
+      const double mm = mass ? node.asNumber() : node.asNumber() * toMm; // a mass is in kg
+      if (const std::string why = targetRangeProblem(mm, i, statistics, mass); !why.empty())
+        node.fail(why);
       const auto at = std::size_t(i);
       if (!givenAs[at].empty())
         node.fail("sets " + set.measurements[at].name + ", which \"" + givenAs[at] +
@@ -128,6 +130,10 @@ std::string ansurColumnOf(const MeasurementDefinition& measurement) {
   if (!measurement.ansurColumn.empty()) return measurement.ansurColumn;
   const BodyMeasurementInfo* info = findBodyMeasurement(measurement.name);
   return info ? info->ansurColumn : std::string();
+}
+
+double valueFromAnsurCell(const MeasurementDefinition& measurement, double cell) {
+  return measurement.isMass() ? cell / 10.0 : cell;
 }
 
 void requireMeasurementColumns(const CsvTable& table, const MeasurementSet& set) {
@@ -184,8 +190,10 @@ Targets targetsFromCsvRow(const CsvTable& table, std::size_t row, const Measurem
     if (!c) continue;
     const std::string& cell = table.cell(row, *c);
     if (cell.find_first_not_of(" \t") == std::string::npos) continue; // blank: not measured
-    const double mm = table.number(row, *c);
-    if (const std::string why = targetRangeProblem(mm, int(i), statistics); !why.empty())
+    const double mm = valueFromAnsurCell(set.measurements[i], table.number(row, *c));
+    if (const std::string why =
+            targetRangeProblem(mm, int(i), statistics, set.measurements[i].isMass());
+        !why.empty())
       throw InputError(table.source(),
                        "column \"" + column + "\" (" + set.measurements[i].name + ") " + why,
                        table.line(row));

@@ -3,14 +3,15 @@
 //
 //   {"units": "mm", "values": {"stature": 1755, "chest_circumference": 1010}}
 //
-// "units" is one of "mm", "cm", "m", "in" (values are converted to mm); "values" names any
+// "units" is one of "mm", "cm", "m", "in" (lengths are converted to mm; a body mass is always
+// in kg, whatever the units); "values" names any
 // subset of the model's measurements, the rest are inferred; a null value leaves it unset.
 // The same reader takes what mensura-cli measure --json writes ("measurements" in place of
 // "values") and a designer's design file (core/io/DesignFormat.h: its "targets", in mm), so
 // that scan -> measure -> predict -> designer needs no conversion. A name may also be the ISO 8559-1
 // or ISO 7250-1 term of a catalogue measurement, in any case and spacing ("hip girth",
 // "Inside-leg length"); a term for both sides ("foot length") sets both. Or from one row of an ANSUR II
-// style CSV (mm), through each measurement's ANSUR column (MeasurementDefinition::ansurColumn,
+// style CSV (mm, weightkg in 0.1 kg), through each measurement's ANSUR column (MeasurementDefinition::ansurColumn,
 // else the catalogue's in core/model/BodyMeasurements.h); a blank cell leaves it unset.
 //
 // Every error is one InputError line naming the file (and the line): an unknown measurement
@@ -59,6 +60,9 @@ JsonValue measurementTargetsToJson(const Targets& targets, const MeasurementSet&
 
 // The ANSUR II column a measurement reads in a CSV, or "" when it has none.
 std::string ansurColumnOf(const MeasurementDefinition& measurement);
+// A cell of that column as the measurement's value: ANSUR II records lengths in mm, as Mensura
+// does, but weightkg in units of 0.1 kg (657 is 65.7 kg).
+double valueFromAnsurCell(const MeasurementDefinition& measurement, double cell);
 
 // Throws InputError naming the table unless at least one of its columns is the ANSUR column of
 // a measurement of `set` (a table without any would give every row the mean body). The message

@@ -107,6 +107,13 @@ const std::vector<BodyMeasurementInfo>& bodyMeasurementCatalogue() {
       {"biacromial_breadth", "Biacromial (shoulder) breadth", G::Breadths, K::Euclidean,
        "biacromialbreadth", false, "Straight-line distance between the two acromia.",
        "", "biacromial breadth", {"shoulder breadth"}},
+
+      // Mass, in kg: the volume inside the body's surface times a density that each population
+      // calibrates against ANSUR II's weights (docs/populations.md).
+      {"body_mass", "Body weight", G::Mass, K::Mass, "weightkg", false,
+       "Body mass: the volume the body's closed surface encloses times the population's mean "
+       "body density.",
+       "", "body mass (weight)", {"weight", "body weight", "mass"}},
   };
   return catalogue;
 }

@@ -27,7 +27,8 @@ struct BodyMeasurementInfo {
   std::vector<std::string> isoAliases = {}; // further names people use ("inseam", "bust girth")
 };
 
-// In slider order: heights, lengths, circumferences, breadths.
+// In slider order: heights, lengths, circumferences, breadths, then the body mass (which the
+// panel shows first).
 const std::vector<BodyMeasurementInfo>& bodyMeasurementCatalogue();
 
 // The entry with that name, or nullptr.

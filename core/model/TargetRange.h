@@ -11,8 +11,9 @@
 
 namespace mensura {
 
-// The largest value accepted for any body measurement, in mm.
+// The largest value accepted for any body measurement, in mm, and for a body mass, in kg.
 inline constexpr double maxBodyMeasurementMm = 3000.0;
+inline constexpr double maxBodyMassKg = 1000.0;
 
 struct TargetRange {
   double low = 0.0, high = maxBodyMeasurementMm; // mm
@@ -21,9 +22,10 @@ struct TargetRange {
 // statistics: in, the model's; measurement: in, its index.
 TargetRange acceptedTargetRange(const MeasurementStatistics& statistics, int measurement);
 
-// Why `mm` is refused as a target of `measurement` ("must be positive", "is absurd for this
+// Why `value` is refused as a target of `measurement` ("must be positive", "is absurd for this
 // model (...)"), or "" when it is accepted. statistics: in, optional; without it only the
-// positive and 3 m limits apply.
-std::string targetRangeProblem(double mm, int measurement, const MeasurementStatistics* statistics);
+// positive and 3 m limits apply. mass: in, the measurement is a body mass (kg, 1000 kg limit).
+std::string targetRangeProblem(double value, int measurement, const MeasurementStatistics* statistics,
+                               bool mass = false);
 
 } // namespace mensura

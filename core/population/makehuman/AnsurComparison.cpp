@@ -1,6 +1,7 @@
 #include "core/population/makehuman/AnsurComparison.h"
 
 #include "core/io/CsvTable.h"
+#include "core/io/MeasurementTargetsFile.h"
 
 #include <cmath>
 #include <cstdio>
@@ -54,7 +55,7 @@ std::vector<AnsurComparisonRow> compareWithAnsur(const MeasurementSet& set,
       if (ours.empty()) continue;
       const std::size_t column = table.column(d.ansurColumn);
       for (std::size_t r = 0; r < table.rowCount(); ++r)
-        theirs.push_back(table.number(r, column));
+        theirs.push_back(valueFromAnsurCell(d, table.number(r, column)));
       rows.push_back({d.name, d.ansurColumn, sex, statistics(ours), statistics(theirs)});
     }
   }

@@ -38,6 +38,7 @@ public:
             {l("arm_mid_front"), l("arm_mid_lateral"), l("arm_mid_back"), l("arm_mid_medial")});
     }
     const Vector3d up = Vector3d::UnitY();
+    if (name == "body_mass") return MassDefinition{hm08BodyDensity};
     if (name == "stature") return HeightDefinition{lm("top_of_head"), -1};
     if (name == "crotch_height") return HeightDefinition{lm("crotch"), -1};
     if (name == "upper_body_length") return EuclideanDefinition{lm("cervicale"), lm("crotch")};

@@ -9,6 +9,9 @@
 
 namespace mensura::makehuman {
 
+// The MakeHuman bodies' density (kg/m^3) for their body_mass (docs/populations.md).
+inline constexpr double hm08BodyDensity = 1000.0;
+
 // base: in, the base body (mm) and its joint centres, from readBaseMesh.
 // Returns landmarks (hm08Landmarks), parts (hm08Parts) and the measurements, with up = +y and
 // front = +z. Throws InputError if base.obj lacks a joint marker the parts are cut at.

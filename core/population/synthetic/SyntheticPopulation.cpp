@@ -40,7 +40,7 @@ Sex sexOf(SexMix mix, int i) {
   return i % 2 == 0 ? Sex::Female : Sex::Male;
 }
 
-const char* syntheticGeneratorVersion() { return "synth-8"; }
+const char* syntheticGeneratorVersion() { return "synth-9"; }
 
 std::shared_ptr<const BodyTemplate> sharedBodyTemplate(Resolution r,
                                                        const CancellationToken& cancel) {

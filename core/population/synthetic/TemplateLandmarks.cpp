@@ -554,6 +554,7 @@ void defineMeasurements(BodyTemplate& t) {
   m.push_back(fromCatalogue("arm_circumference_left", around("arm", "_left")));
   m.push_back(fromCatalogue("arm_circumference_right", around("arm", "_right")));
   m.push_back(fromCatalogue("biacromial_breadth", euclid("acromion_left", "acromion_right")));
+  m.push_back(fromCatalogue("body_mass", MassDefinition{builtInBodyDensity}));
   // Every catalogue entry is defined, in catalogue order.
   std::vector<MeasurementDefinition> ordered;
   for (const BodyMeasurementInfo& info : bodyMeasurementCatalogue()) {
@@ -594,7 +595,8 @@ void defineMeasurements(BodyTemplate& t) {
                euclid("head_side_left", "head_side_right")),
       internal("head_length", "Head length", G::Lengths, "headlength", euclid("head_front", "head_back")),
   };
-  t.fitSet.measurements = ordered;
+  t.fitSet.measurements = ordered; // but the mass: it follows from the fitted shape
+  std::erase_if(t.fitSet.measurements, [](const MeasurementDefinition& d) { return d.isMass(); });
   t.fitSet.measurements.insert(t.fitSet.measurements.end(), extra.begin(), extra.end());
 }
 

@@ -9,6 +9,11 @@
 
 namespace mensura::synth {
 
+// The built-in bodies' density (kg/m^3) for their body_mass: the least-squares ratio of
+// ANSUR II weights to the volumes of the bodies predicted from the rest of those people's
+// measurements (docs/populations.md gives the figures and the command).
+inline constexpr double builtInBodyDensity = 1078.0;
+
 // Fills t.faceSegment and the parts of both measurement sets. dominant: in, per vertex the
 // segment nearest to it.
 void defineParts(BodyTemplate& t, const std::vector<int>& dominant);

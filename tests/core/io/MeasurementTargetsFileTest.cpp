@@ -171,6 +171,31 @@ private slots:
     QVERIFY(!t[2]);
   }
 
+  // A body mass is in kg: ANSUR II's weightkg (0.1 kg) is converted, a targets file's units
+  // apply to lengths only, and an absurd mass is refused in kg.
+  void aBodyMassIsInKilograms() {
+    MeasurementSet set = twoMeasurements();
+    MeasurementDefinition mass;
+    mass.name = "body_mass";
+    mass.ansurColumn = "weightkg";
+    mass.shape = MassDefinition{1000.0};
+    set.measurements.push_back(mass);
+    const int m = int(set.measurements.size()) - 1;
+    const Targets row =
+        targetsFromCsvRow(CsvTable::parse("stature,weightkg\n1755,657\n", "t.csv"), 0, set);
+    QCOMPARE(row[std::size_t(m)], std::optional<double>(65.7));
+    const Targets file =
+        parse(R"({"units": "cm", "values": {"stature": 175.5, "weight": 65.7}})", set);
+    QCOMPARE(file[0], std::optional<double>(1755.0));
+    QCOMPARE(file[std::size_t(m)], std::optional<double>(65.7)); // an alias, not in cm
+    try {
+      parse(R"({"units": "mm", "values": {"body_mass": 6570}})", set);
+      QFAIL("no exception");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("6570 kg, more than 1000 kg"), e.what());
+    }
+  }
+
   // ANSUR II's Gender column chooses a model of that sex; a targets file may say "sex".
   void sexFromTheGenderColumnAndTheTargetsFile() {
     const CsvTable table =
