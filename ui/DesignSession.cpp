@@ -154,9 +154,20 @@ void DesignSession::setModel(LoadedModel model) {
   requestPrediction();
 }
 
+double DesignSession::currentValue(int i) const {
+  if (const auto& t = targets_.at(std::size_t(i))) return *t;
+  if (result_) return result_->result.measurements.at(std::size_t(i)).target; // inferred
+  return range(i).mean;
+}
+
+int DesignSession::indexOf(const std::string& name) const {
+  return hasModel() ? model_.model->measurementSet.indexOf(name) : -1;
+}
+
 QString DesignSession::targetProblem(int i, double mm) const {
-  const std::string why = targetRangeProblem(mm, i, &model_.model->measurementStatistics);
   const MeasurementDefinition& d = definition(i);
+  const std::string why =
+      targetRangeProblem(mm, i, &model_.model->measurementStatistics, d.isMass());
   return why.empty() ? QString()
                      : QString::fromStdString((d.label.empty() ? d.name : d.label) + " " + why);
 }

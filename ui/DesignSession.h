@@ -64,6 +64,11 @@ public:
   // one drag, so that a drag undoes as one edit. With the symmetry link on, a left or right
   // measurement sets its other side too, in the same step.
   const Targets& targets() const { return targets_; }
+  // What measurement i shows: its target, else the value the latest result inferred, else the
+  // training mean (mm, or kg for a mass).
+  double currentValue(int i) const;
+  // The index of the measurement of that name, or -1.
+  int indexOf(const std::string& name) const;
   // Sets (or with nullopt unsets) the target of measurement i, and of its other side when left
   // and right are linked. A value outside the accepted range (core/model/TargetRange) is not
   // set; targetProblem says why.

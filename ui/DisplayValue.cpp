@@ -1,12 +1,26 @@
 #include "ui/DisplayValue.h"
 
+#include <QObject>
+
 #include <cmath>
 
 namespace mensura::ui {
 
 DisplayScale displayScale(const MeasurementDefinition& measurement, LengthUnit unit) {
-  (void)measurement; // every measurement is a length so far
+  if (measurement.isMass()) // the international avoirdupois pound, exactly 0.45359237 kg
+    return unit == LengthUnit::Inch ? DisplayScale{1.0 / 0.45359237, "lb", 1}
+                                    : DisplayScale{1.0, "kg", 1};
   return {1.0 / millimetresPer(unit), symbol(unit), displayDecimals(unit)};
+}
+
+QString formatBodyMassIndex(double kg, double statureMm) {
+  if (!(kg > 0.0) || !(statureMm > 0.0)) return {};
+  const double bmi = kg / std::pow(statureMm / 1000.0, 2);
+  // WHO's adult classes, on the value as shown.
+  const double shown = std::round(bmi * 10.0) / 10.0;
+  const char* band = shown < 18.5 ? "underweight" : shown < 25.0 ? "normal"
+                     : shown < 30.0 ? "overweight" : "obese";
+  return QString("BMI %1 (%2)").arg(bmi, 0, 'f', 1).arg(QObject::tr(band));
 }
 
 QString formatValue(const MeasurementDefinition& measurement, double stored,

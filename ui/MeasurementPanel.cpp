@@ -89,7 +89,16 @@ MeasurementRow::MeasurementRow(DesignSession& session, int index, QWidget* paren
   reset_->setToolTip(tr("Reset: unpin, and let the value be inferred"));
   reset_->setAutoRaise(true);
 
-  layout->addWidget(name_, 0, 0, 1, 2);
+  layout->addWidget(name_, 0, 0, 1, d.isMass() ? 1 : 2);
+  if (d.isMass()) {
+    bmi_ = new QLabel(this);
+    bmi_->setObjectName("bmi");
+    bmi_->setToolTip(tr("Body mass index: weight in kg over the square of stature in m. WHO's "
+                        "adult classes: under 18.5 underweight, to 25 normal, to 30 "
+                        "overweight, 30 and over obese. It says nothing of build: a muscular "
+                        "body can be \"overweight\"."));
+    layout->addWidget(bmi_, 0, 1);
+  }
   layout->addWidget(flag_, 0, 2);
   layout->addWidget(percentile_, 2, 0, 1, 6);
   layout->addWidget(badge_, 0, 3, 1, 3);
@@ -121,13 +130,6 @@ MeasurementRow::MeasurementRow(DesignSession& session, int index, QWidget* paren
   connect(reset_, &QToolButton::clicked, this,
           [this] { session_.setTarget(index_, std::nullopt); });
   refresh();
-}
-
-double MeasurementRow::shownValue() const {
-  if (const auto& t = session_.targets()[std::size_t(index_)]) return *t;
-  if (const auto& r = session_.result())
-    return r->result.measurements[std::size_t(index_)].target; // the inferred value
-  return session_.range(index_).mean;
 }
 
 int MeasurementRow::sliderPosition(double mm) const {
@@ -173,7 +175,7 @@ void MeasurementRow::refresh() {
   const DisplayScale scale = displayScale(d, unit);
   spin_->setDecimals(scale.decimals);
   spin_->setSuffix(" " + scale.symbol);
-  spin_->setSingleStep(unit == LengthUnit::Millimetre ? 1.0 : 0.1);
+  spin_->setSingleStep(d.isMass() ? 0.5 : unit == LengthUnit::Millimetre ? 1.0 : 0.1);
   spin_->setRange(1.0 * scale.perStored, 1e5 * scale.perStored);
   spin_->setValue(value * scale.perStored);
   if (!slider_->isSliderDown()) slider_->setValue(sliderPosition(value));
@@ -188,6 +190,11 @@ void MeasurementRow::refresh() {
   flag_->setVisible(target && !r.contains(*target));
 
   refreshPercentile(value);
+  if (bmi_) {
+    const int stature = session_.indexOf("stature");
+    bmi_->setText(stature < 0 ? QString()
+                              : formatBodyMassIndex(value, session_.currentValue(stature)));
+  }
   if (const auto& result = session_.result()) {
     const MeasurementOutcome& o = result->result.measurements[std::size_t(index_)];
     if (target && (o.inferred || o.target != *target)) {
@@ -286,6 +293,9 @@ MeasurementPanel::MeasurementPanel(DesignSession& session, QWidget* parent)
   connect(&session_, &DesignSession::modelChanged, this, &MeasurementPanel::rebuild);
   connect(&session_, &DesignSession::targetChanged, this, [this](int i) {
     if (MeasurementRow* r = row(i)) r->refresh();
+    if (i != session_.indexOf("stature")) return;
+    for (MeasurementRow* r : rows_) // a weight's BMI reads the stature
+      if (r && r->bodyMassIndexLabel()) r->refresh();
   });
   // The inferred values and badges of every row change with each result.
   connect(&session_, &DesignSession::resultChanged, this, &MeasurementPanel::refreshAll);

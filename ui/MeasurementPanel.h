@@ -35,6 +35,7 @@ public:
   QToolButton* resetButton() const { return reset_; }
   QLabel* badge() const { return badge_; }
   QLabel* percentileLabel() const { return percentile_; }
+  QLabel* bodyMassIndexLabel() const { return bmi_; } // null but on a body mass's row
 
   // Shows the session's target (or the inferred value) and the latest result.
   void refresh();
@@ -50,7 +51,7 @@ protected:
   void leaveEvent(QEvent* event) override;
 
 private:
-  double shownValue() const; // mm: the target, else the inferred value, else the mean
+  double shownValue() const { return session_.currentValue(index_); }
   int sliderPosition(double mm) const;
   double sliderValue(int position) const;
   void onSlider(int position);
@@ -67,6 +68,7 @@ private:
   QLabel* badge_ = nullptr;
   QLabel* flag_ = nullptr;
   QLabel* percentile_ = nullptr;
+  QLabel* bmi_ = nullptr;
   bool updating_ = false;
   int dragKey_ = 0;
 };

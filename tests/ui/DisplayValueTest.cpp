@@ -23,6 +23,25 @@ private slots:
     QCOMPARE(formatValue(length(), 254.0, LengthUnit::Inch, false), QString("10.00"));
   }
 
+  // A body mass is in kg, and in lb where lengths are in inches; its errors likewise.
+  void aMassInKilogramsOrPounds() {
+    MeasurementDefinition mass;
+    mass.shape = MassDefinition{1000.0};
+    QCOMPARE(formatValue(mass, 72.24, LengthUnit::Millimetre), QString("72.2 kg"));
+    QCOMPARE(formatValue(mass, 72.26, LengthUnit::Centimetre), QString("72.3 kg"));
+    QCOMPARE(formatValue(mass, 45.359237, LengthUnit::Inch), QString("100.0 lb"));
+    QCOMPARE(formatSignedValue(mass, -0.45359237, LengthUnit::Inch), QString::fromUtf8("\u22121.0 lb"));
+  }
+
+  void bodyMassIndexAndItsClass() {
+    QCOMPARE(formatBodyMassIndex(81.0, 1800.0), QString("BMI 25.0 (overweight)"));
+    QCOMPARE(formatBodyMassIndex(80.95, 1800.0), QString("BMI 25.0 (overweight)")); // as shown
+    QCOMPARE(formatBodyMassIndex(80.8, 1800.0), QString("BMI 24.9 (normal)"));
+    QCOMPARE(formatBodyMassIndex(50.0, 1700.0), QString("BMI 17.3 (underweight)"));
+    QCOMPARE(formatBodyMassIndex(100.0, 1700.0), QString("BMI 34.6 (obese)"));
+    QCOMPARE(formatBodyMassIndex(70.0, 0.0), QString());
+  }
+
   void signedValuesNeverShowMinusZero() {
     QCOMPARE(formatSigned(-0.004, 2), QString("0.00"));
     QCOMPARE(formatSigned(-0.04, 1), QString("0.0"));

@@ -8,6 +8,7 @@
 #include "core/io/TrainingSetFile.h"
 #include "ui/BodyView.h"
 #include "ui/DesignFiles.h"
+#include "ui/DisplayValue.h"
 #include "ui/ErrorTable.h"
 #include "ui/ManikinDialog.h"
 #include "ui/Presets.h"
@@ -513,6 +514,33 @@ private slots:
     QVERIFY2(row(waist_)->badge()->text().contains("predicting"), qPrintable(row(waist_)->badge()->text()));
     waitForFinal();
     QVERIFY(!row(waist_)->badge()->text().contains("predicting"));
+  }
+
+  // The weight: typed in kg, met by the body, in lb with inches, and its BMI beside it, which
+  // follows the stature.
+  void theWeightIsMetAndShowsItsBodyMassIndex() {
+    const int mass = session().indexOf("body_mass");
+    QVERIFY(mass >= 0);
+    MeasurementRow* weight = row(mass);
+    QVERIFY(weight->bodyMassIndexLabel());
+    QVERIFY(!row(stature_)->bodyMassIndexLabel());
+    session().setTarget(stature_, 1800.0);
+    const double kg = session().range(mass).mean * 1.02;
+    weight->spinBox()->setFocus();
+    weight->spinBox()->setValue(kg);
+    QCOMPARE(weight->spinBox()->suffix(), QString(" kg"));
+    QVERIFY(session().targets()[std::size_t(mass)].has_value());
+    waitForFinal();
+    QVERIFY2(std::abs(measured(mass) / kg - 1.0) < 1e-3,
+             qPrintable(QString("measured %1 kg, target %2 kg").arg(measured(mass)).arg(kg)));
+    QCOMPARE(weight->bodyMassIndexLabel()->text(), formatBodyMassIndex(kg, 1800.0));
+    session().setTarget(stature_, 1700.0);
+    QCOMPARE(weight->bodyMassIndexLabel()->text(), formatBodyMassIndex(kg, 1700.0));
+    session().setUnit(LengthUnit::Inch);
+    QCOMPARE(weight->spinBox()->suffix(), QString(" lb"));
+    QVERIFY(std::abs(weight->spinBox()->value() - kg / 0.45359237) < 0.06);
+    session().setUnit(LengthUnit::Millimetre);
+    waitForFinal();
   }
 
   // Percentiles are of the population's sex in ANSUR II: at the women's mean stature, P50.

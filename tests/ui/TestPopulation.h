@@ -1,7 +1,7 @@
 #pragma once
 // A small analytic population for the GUI tests: 30 "bodies" of one topology, each a capped
 // cylinder whose height, girth profile and cross-section vary smoothly from subject to subject,
-// with one measurement of each kind (a height, circumferences, a breadth, a length). Trains in a
+// with one measurement of each kind (a height, circumferences, a breadth, a length, a mass). Trains in a
 // fraction of a second, so the GUI tests run in seconds. Y is up, the bodies face +z.
 
 #include "core/mesh/AnalyticShapes.h"
@@ -51,6 +51,7 @@ inline TrainingSet testPopulation(int subjects = 30, unsigned seed = 7) {
       CircumferenceDefinition{ringVertex(5, 18), Eigen::Vector3d::UnitY(), std::nullopt, -1});
   add("chest_breadth", "Chest breadth", MeasurementGroup::Breadths,
       EuclideanDefinition{ringVertex(12, 0), ringVertex(12, 12)});
+  add("body_mass", "Body weight", MeasurementGroup::Mass, MassDefinition{1000.0}); // ~120 kg
   set.measurementSet.up = Eigen::Vector3d::UnitY();
   set.measurementSet.front = Eigen::Vector3d::UnitZ();
 
