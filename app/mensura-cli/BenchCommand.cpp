@@ -15,6 +15,7 @@ int runBenchMeshIo(int argc, char** argv);  // BenchMeshIo.cpp
 int runBenchPipeline(int argc, char** argv); // BenchPipeline.cpp
 int runBenchMakeHuman(int argc, char** argv); // BenchMakeHuman.cpp
 int runBenchReal(int argc, char** argv);      // BenchReal.cpp
+int runBenchMass(int argc, char** argv);      // BenchMass.cpp
 
 namespace {
 struct Suite {
@@ -34,6 +35,8 @@ constexpr Suite suites[] = {
     {"real", "real people (ANSUR II rows) through the built-in model of their sex: errors, "
              "plausibility, seconds per body; --sweep: each slider alone at its ends",
      runBenchReal},
+    {"mass", "body weight on real people: the density calibration and the 1 % goal on ANSUR II "
+             "rows of each sex", runBenchMass},
 };
 } // namespace
 

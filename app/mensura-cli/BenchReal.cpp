@@ -35,10 +35,12 @@ namespace {
 const std::vector<std::string> fourMeasurements{"stature", "chest_circumference",
                                                 "waist_circumference", "buttock_circumference"};
 
-// The limits of a body "broken" in issue 13's sense: a girth more than 10 mm off, any other
-// measurement more than 1 mm.
-double brokenLimit(MeasurementKind kind) {
-  return kind == MeasurementKind::Circumference || kind == MeasurementKind::Composite ? 10.0 : 1.0;
+// The limits of a body "broken" in issue 13's sense: a girth more than 10 mm off, a weight more
+// than 1 % (issue 17's goal), any other measurement more than 1 mm.
+double brokenLimit(const MeasurementDefinition& m, double target) {
+  if (m.isMass()) return 0.01 * target;
+  return m.kind() == MeasurementKind::Circumference || m.kind() == MeasurementKind::Composite ? 10.0
+                                                                                                : 1.0;
 }
 
 struct Case {
@@ -69,10 +71,11 @@ Outcome run(const Case& c, const PredictionParameters& parameters) {
     if (!c.targets[i]) continue;
     const double e = std::abs(r.measurements[i].achieved - *c.targets[i]);
     o.errors.emplace_back(int(i), e);
-    const double relative = e / brokenLimit(ms[i].kind());
+    const double relative = e / brokenLimit(ms[i], *c.targets[i]);
     if (relative > o.worstError) {
       char text[160];
-      std::snprintf(text, sizeof text, "%s %.2f mm", ms[i].name.c_str(), e);
+      std::snprintf(text, sizeof text, "%s %.2f %s", ms[i].name.c_str(), e,
+                    ms[i].isMass() ? "kg" : "mm");
       o.worstError = relative;
       o.worstMeasurement = text;
     }
@@ -124,7 +127,7 @@ std::string report(const std::string& title, const std::vector<Case>& cases,
                 adjusted, beyondP99,
                 cases.empty() ? 0.0 : 100.0 * double(beyondP99) / double(cases.size()));
   out << line;
-  out << "| measurement | bodies | median | p95 | p99 | max (mm) |\n|---|---|---|---|---|---|\n";
+  out << "| measurement | bodies | median | p95 | p99 | max (mm; kg for body_mass) |\n|---|---|---|---|---|---|\n";
   std::vector<double> all;
   for (const std::string& name : order) {
     const std::vector<double>& v = errors[name];

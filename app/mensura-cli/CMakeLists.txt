@@ -13,6 +13,7 @@ add_executable(mensura-cli
   BenchLoad.cpp
   BenchMeshIo.cpp
   BenchReal.cpp
+  BenchMass.cpp
   TrainCommand.cpp PredictCommand.cpp BenchPipeline.cpp
   EvalCommand.cpp
   SynthCommand.cpp
