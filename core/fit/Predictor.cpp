@@ -419,10 +419,17 @@ Predictor::Impl::State Predictor::Impl::vertexStageWith(const Call& call, const 
                                         : stage.minimiseLbfgs(x, stop, observer);
     report.iterations += done.iterations;
     report.finalEnergy = done.energy;
-    if (r + 1 < parameters.s) {
-      energy = call.relinearise(x, EnergyWeighting::Paper);
-      if (!energy) x = before;
+    // A girth left its loop there (a conflicting weight, say, pulled volume out of a limb into
+    // the slice): go back towards the last sound shape, to the furthest point where every given
+    // girth is a loop again, as stage 1 does. Going all the way back threw away the whole
+    // stage, leaving a heavy woman's girths 40 mm off.
+    energy = call.relinearise(x, EnergyWeighting::Paper);
+    for (double t = 0.5; !energy && t > 0.1; t *= 0.5) {
+      Vertices between = before + t * (x - before);
+      energy = call.relinearise(between, EnergyWeighting::Paper);
+      if (energy) x = std::move(between);
     }
+    if (!energy) x = before;
   }
   State result{start.z, std::make_shared<const Vertices>(std::move(x)), {}};
   result.measured = call.measure(*result.shape);
