@@ -90,13 +90,17 @@ void ErrorTable::refresh() {
     const MeasurementOutcome& o = result->result.measurements[std::size_t(i)];
     const double error = o.achieved - o.target;
     const bool pinned = !o.inferred;
+    const MeasurementDefinition& d = session_.definition(i);
     // Pinned measurements are what the designer asked for: the worst of those is the one to fix.
-    if ((pinned && !worstPinned) || (pinned == worstPinned && std::abs(error) > worstError)) {
+    // Compared as lengths, so that kilograms never outweigh millimetres by their number.
+    const double miss = std::abs(lengthEquivalent(d, o.achieved) - lengthEquivalent(d, o.target));
+    if ((pinned && !worstPinned) || (pinned == worstPinned && miss > worstError)) {
       worst_ = i;
-      worstError = std::abs(error);
+      worstError = miss;
       worstPinned = pinned;
     }
-    const MeasurementDefinition& d = session_.definition(i);
+    // The headers give the length unit; a mass says its own in every cell.
+    const bool withUnit = d.isMass();
     auto* name = new QTableWidgetItem(QString::fromStdString(d.label));
     name->setData(Qt::UserRole, i);
     name->setToolTip(QString::fromStdString(d.name));
@@ -105,15 +109,15 @@ void ErrorTable::refresh() {
     // further from it than that, so that pinning the displayed value would move the body.
     const bool missesExpectation = !pinned && std::abs(error) > o.inferredSd;
     auto* target = new NumberItem(
-        o.target, pinned ? formatValue(d, o.target, unit, false)
+        o.target, pinned ? formatValue(d, o.target, unit, withUnit)
                          : formatValue(d, o.target, unit, false) + " ± " +
-                               formatValue(d, o.inferredSd, unit, false));
+                               formatValue(d, o.inferredSd, unit, withUnit));
     if (!pinned)
       target->setToolTip(tr("Inferred: what bodies with the set measurements have on average, "
                             "± their standard deviation"));
     setItem(i, Target, target);
-    setItem(i, Achieved, new NumberItem(o.achieved, formatValue(d, o.achieved, unit, false)));
-    auto* e = new NumberItem(std::abs(error), formatSignedValue(d, error, unit, 0, false));
+    setItem(i, Achieved, new NumberItem(o.achieved, formatValue(d, o.achieved, unit, withUnit)));
+    auto* e = new NumberItem(std::abs(error), formatSignedValue(d, error, unit, 0, withUnit));
     if (pinned) {
       const render::Rgb c = render::errorColour(error);
       e->setForeground(QColor(c[0], c[1], c[2]).darker(130));

@@ -93,6 +93,7 @@ MeasurementRow::MeasurementRow(DesignSession& session, int index, QWidget* paren
   if (d.isMass()) {
     bmi_ = new QLabel(this);
     bmi_->setObjectName("bmi");
+    bmi_->setStyleSheet("color: rgb(90,90,90); padding-left: 8px;");
     bmi_->setToolTip(tr("Body mass index: weight in kg over the square of stature in m. WHO's "
                         "adult classes: under 18.5 underweight, to 25 normal, to 30 "
                         "overweight, 30 and over obese. It says nothing of build: a muscular "
