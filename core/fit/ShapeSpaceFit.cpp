@@ -130,7 +130,8 @@ Eigen::MatrixXd ShapeSpaceFit::curvature(const Eigen::VectorXd& z, double relati
     j.row(Eigen::Index(e)) = row;
   }
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(rows_.cols(), rows_.cols());
-  h.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), 2.0);
+  // No segments (a weight alone): Eigen's product blocking divides by the empty depth.
+  if (j.rows() > 0) h.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), 2.0);
   if (mass_) { // its one dense row dr/dz
     Eigen::VectorXd rowMass;
     massResidual(z, &rowMass);

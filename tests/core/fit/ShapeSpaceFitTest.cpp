@@ -5,6 +5,8 @@
 #include "core/model/ScaledBasis.h"
 #include "core/model/ShapeSpace.h"
 
+#include <Eigen/QR>
+
 #include <QtTest>
 
 using namespace mensura;
@@ -297,6 +299,38 @@ private slots:
              qPrintable(QString::number(mass.massOf(found) / kg - 1.0)));
     QVERIFY2((found - target).rowwise().norm().maxCoeff() < 1.0,
              qPrintable(QString::number((found - target).rowwise().norm().maxCoeff())));
+  }
+
+  // A weight alone: no segments at all, only the mass term (Eigen's empty product once
+  // crashed the predictor with a division by zero here).
+  // With as many components as a real model (Eigen only blocks large products).
+  void fitsAWeightAlone() {
+    const KnownSpace k;
+    ShapeSpace space = k.space;
+    const Eigen::Index components = 64;
+    std::mt19937 rng(3);
+    std::normal_distribution<double> normal;
+    Eigen::MatrixXd random(space.mean.size(), components);
+    for (Eigen::Index i = 0; i < random.size(); ++i) random.data()[i] = normal(rng);
+    random.leftCols(3) = k.space.basis;
+    space.basis = Eigen::HouseholderQR<Eigen::MatrixXd>(random).householderQ() *
+                  Eigen::MatrixXd::Identity(space.mean.size(), components);
+    space.sd = Eigen::VectorXd::Constant(components, 20.0);
+    const MassDefinition density{1000.0};
+    const ScaledBasis scaled = scaledBasis(space);
+    const double kg = 1.05 * density.kilogramsPerCubicMillimetre() *
+                      enclosedVolume(k.base.faces, shapeOf(space, Eigen::VectorXd::Zero(components)));
+    const MassEnergy mass(k.base.faces, density, kg, EnergyWeighting::PerMeasurement);
+    const MeasurementEnergy none;
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(components);
+    for (int r = 0; r < 3; ++r) {
+      TerminationCriteria criteria;
+      criteria.maxIterations = 100;
+      const ShapeSpaceFit fit(space, scaled, none, mass, z);
+      fit.minimise(z, criteria);
+    }
+    QVERIFY2(std::abs(mass.massOf(shapeOf(space, z)) / kg - 1.0) < 1e-6,
+             qPrintable(QString::number(mass.massOf(shapeOf(space, z)) / kg - 1.0)));
   }
 
   void nothingToFitIsANoOp() {
