@@ -25,12 +25,15 @@ if(MENSURA_SANITIZE)
 endif()
 
 # mensura_xvfb_run(<out>): the xvfb-run command line for one window test. Each gets its own
-# first display number (100, 101, ...), so none takes a display whose Xvfb is still shutting
-# down, and Xvfb's own messages go to Testing/Temporary/xvfb-N.log.
+# first display number (600, 601, ...), so none takes a display whose Xvfb is still shutting
+# down, and Xvfb's own messages go to Testing/Temporary/xvfb-N.log. Far above 99, where a plain
+# `xvfb-run -a` starts counting: one run by hand beside the suite (a screenshot, the latency
+# probe) took 103 while it was free, and BodySceneTest then found "Server is already active
+# for display 103".
 function(mensura_xvfb_run out)
   get_property(display GLOBAL PROPERTY MENSURA_NEXT_TEST_DISPLAY)
   if(NOT display)
-    set(display 100)
+    set(display 600)
   endif()
   math(EXPR next "${display} + 1")
   set_property(GLOBAL PROPERTY MENSURA_NEXT_TEST_DISPLAY ${next})
