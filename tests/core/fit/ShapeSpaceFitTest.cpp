@@ -71,6 +71,17 @@ MeasurementEnergy twoPercentLongerAtTheMean(const KnownSpace& k) {
   }
   return MeasurementEnergy(lins, targets, at);
 }
+// Central differences of the fit's energy in z.
+Eigen::VectorXd numericGradient(const ShapeSpaceFit& fit, const Eigen::VectorXd& z) {
+  Eigen::VectorXd numeric(z.size());
+  for (Eigen::Index i = 0; i < z.size(); ++i) {
+    Eigen::VectorXd up = z, down = z;
+    up(i) += 1e-6;
+    down(i) -= 1e-6;
+    numeric(i) = (fit.energy(up) - fit.energy(down)) / 2e-6;
+  }
+  return numeric;
+}
 } // namespace
 
 class ShapeSpaceFitTest : public QObject {
@@ -84,13 +95,7 @@ private slots:
     z << 0.3, -0.7, 0.2;
     Eigen::VectorXd analytic;
     fit.energy(z, analytic);
-    Eigen::VectorXd numeric(z.size());
-    for (Eigen::Index i = 0; i < z.size(); ++i) {
-      Eigen::VectorXd up = z, down = z;
-      up(i) += 1e-6;
-      down(i) -= 1e-6;
-      numeric(i) = (fit.energy(up) - fit.energy(down)) / 2e-6;
-    }
+    const Eigen::VectorXd numeric = numericGradient(fit, z);
     QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-6,
              qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
     // positions() are the shape's rows at the touched vertices, to the float rounding of the
@@ -277,13 +282,7 @@ private slots:
         Eigen::VectorXd at0(3), analytic;
         at0 << 0.3, -0.7, 0.2;
         fit.energy(at0, analytic);
-        Eigen::VectorXd numeric(3);
-        for (Eigen::Index i = 0; i < 3; ++i) {
-          Eigen::VectorXd up = at0, down = at0;
-          up(i) += 1e-6;
-          down(i) -= 1e-6;
-          numeric(i) = (fit.energy(up) - fit.energy(down)) / 2e-6;
-        }
+        const Eigen::VectorXd numeric = numericGradient(fit, at0);
         QVERIFY2(test::relativeDifference(analytic, numeric) < 1e-5,
                  qPrintable(QString::number(test::relativeDifference(analytic, numeric))));
         // At its linearisation the mass term is the exact one.
