@@ -11,7 +11,7 @@ void setDefaultSurfaceFormat() {
   format.setDepthBufferSize(24);
   format.setAlphaBufferSize(8);
   format.setStencilBufferSize(0);
-  format.setSamples(4);
+  format.setSamples(0);
   QSurfaceFormat::setDefaultFormat(format);
 }
 } // namespace mensura::ui

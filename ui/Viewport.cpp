@@ -29,6 +29,9 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
   window_->SetMultiSamples(0); // Qt's framebuffer is the one shown; VTK's own stays simple
   window_->SetFrameBlitModeToNoBlit();
   scene_.attachTo(*window_);
+  // Edges smoothed by FXAA, one pass over the finished frame, instead of 4x MSAA, which Mesa's
+  // software renderer (llvmpipe, all this machine kind has) pays for at every fragment.
+  scene_.renderer()->UseFXAAOn();
   window_->AddObserver(vtkCommand::WindowMakeCurrentEvent, this, &Viewport::onMakeCurrent);
   window_->AddObserver(vtkCommand::WindowIsCurrentEvent, this, &Viewport::onIsCurrent);
   window_->AddObserver(vtkCommand::WindowFrameEvent, this, &Viewport::onFrame);
