@@ -137,9 +137,10 @@ void BodyView::updateOverlays() {
   const auto result = session_.result();
   if (!result) return;
   std::vector<render::MeasurementOverlay> overlays;
-  for (std::size_t i = 0; i < result->linearisations.size(); ++i) {
+  const std::vector<Linearisation>& linearisations = result->result.linearisations;
+  for (std::size_t i = 0; i < linearisations.size(); ++i) {
     const MeasurementOutcome& o = result->result.measurements[i];
-    overlays.push_back({int(i), result->linearisations[i],
+    overlays.push_back({int(i), linearisations[i],
                         o.inferred ? std::nullopt : std::optional<double>(o.achieved - o.target)});
   }
   viewport_.scene().setOverlays(std::move(overlays));

@@ -90,7 +90,6 @@ MeasurementRange sliderRange(const Model& model, int i) {
 LoadedModel prepareModel(std::shared_ptr<const Model> model, QString source) {
   LoadedModel loaded;
   loaded.predictor = std::make_shared<const Predictor>(model, true);
-  loaded.measurer = std::make_shared<const Measurer>(model->faces, model->measurementSet);
   loaded.model = std::move(model);
   loaded.source = std::move(source);
   return loaded;
@@ -119,7 +118,7 @@ void DesignSession::setModel(LoadedModel model) {
     if (targets_[std::size_t(i)]) kept[definition(i).name] = *targets_[std::size_t(i)];
 
   model_ = std::move(model);
-  worker_.setModel(model_.predictor, model_.measurer);
+  worker_.setModel(model_.predictor);
   const Model& m = *model_.model;
   ranges_.assign(std::size_t(m.measurementCount()), {});
   targets_.assign(std::size_t(m.measurementCount()), std::nullopt);

@@ -5,7 +5,7 @@
 // through it, so tests can drive the same paths a user does.
 
 #include "core/fit/Predictor.h"
-#include "core/measure/Measurer.h"
+#include "core/measure/MeasurementDefinition.h"
 #include "core/population/AnsurPercentiles.h"
 #include "ui/Design.h"
 #include "ui/PredictionWorker.h"
@@ -39,7 +39,6 @@ MeasurementRange sliderRange(const Model& model, int measurement);
 struct LoadedModel {
   std::shared_ptr<const Model> model;
   std::shared_ptr<const Predictor> predictor;
-  std::shared_ptr<const Measurer> measurer;
   QString source; // "built-in population", a folder or a model file, for the title bar
 };
 LoadedModel prepareModel(std::shared_ptr<const Model> model, QString source);

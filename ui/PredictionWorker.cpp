@@ -28,11 +28,9 @@ PredictionWorker::~PredictionWorker() {
   thread_.join();
 }
 
-void PredictionWorker::setModel(std::shared_ptr<const Predictor> predictor,
-                                std::shared_ptr<const Measurer> measurer) {
+void PredictionWorker::setModel(std::shared_ptr<const Predictor> predictor) {
   const std::lock_guard lock(mutex_);
   predictor_ = std::move(predictor);
-  measurer_ = std::move(measurer);
   queued_.reset();
   if (running_) running_->cancel();
 }
@@ -43,7 +41,7 @@ quint64 PredictionWorker::request(const Targets& targets, const PredictionParame
     const std::lock_guard lock(mutex_);
     id = nextId_++;
     ++counters_.requested;
-    queued_ = Job{id, targets, parameters, predictor_, measurer_};
+    queued_ = Job{id, targets, parameters, predictor_};
     if (running_) running_->cancel();
   }
   wake_.notify_all();
@@ -113,13 +111,6 @@ void PredictionWorker::execute(const Job& job, const CancellationToken& token) {
     auto output = std::make_shared<PredictionOutput>();
     output->id = job.id;
     output->result = job.predictor->predict(job.targets, job.parameters, progress, token);
-    if (job.measurer) {
-      output->linearisations.reserve(static_cast<std::size_t>(job.measurer->count()));
-      for (int i = 0; i < job.measurer->count(); ++i) {
-        token.throwIfCancelled();
-        output->linearisations.push_back(job.measurer->linearise(i, output->result.vertices));
-      }
-    }
     count(&Counters::completed);
     emit finished(std::move(output));
   } catch (const Cancelled&) {

@@ -4,13 +4,11 @@
 // (the latest value wins) and cancels the running job through its CancellationSource, so the
 // thread always moves on to the newest targets. Shapes are reported as the stages produce them
 // (feature analysis at once, then stage 1 and stage 2, with intermediate shapes at most every
-// `shapeInterval`), then the result with the overlays' linearisations of the final shape.
+// `shapeInterval`), then the result, which carries the final shape's linearisations.
 // A failure is reported as a message; nothing thrown in the thread escapes it.
 
 #include "core/common/Cancellation.h"
 #include "core/fit/Predictor.h"
-#include "core/measure/Linearisation.h"
-#include "core/measure/Measurer.h"
 
 #include <QObject>
 
@@ -28,7 +26,6 @@ namespace mensura::ui {
 struct PredictionOutput {
   quint64 id = 0;
   PredictionResult result;
-  std::vector<Linearisation> linearisations; // of every measurement, on result.vertices
 };
 
 class PredictionWorker : public QObject {
@@ -37,9 +34,8 @@ public:
   explicit PredictionWorker(QObject* parent = nullptr);
   ~PredictionWorker() override; // cancels the running job and joins the thread
 
-  // The model used from the next job on (a running job is cancelled). Both may be null.
-  void setModel(std::shared_ptr<const Predictor> predictor,
-                std::shared_ptr<const Measurer> measurer);
+  // The model used from the next job on (a running job is cancelled). May be null.
+  void setModel(std::shared_ptr<const Predictor> predictor);
 
   // Queues a prediction and returns its id (increasing). Replaces a queued one, cancels the
   // running one.
@@ -70,7 +66,6 @@ private:
     Targets targets;
     PredictionParameters parameters;
     std::shared_ptr<const Predictor> predictor;
-    std::shared_ptr<const Measurer> measurer;
   };
   void run();
   void execute(const Job& job, const CancellationToken& token);
@@ -82,7 +77,6 @@ private:
   bool stop_ = false;
   quint64 nextId_ = 1;
   std::shared_ptr<const Predictor> predictor_;
-  std::shared_ptr<const Measurer> measurer_;
   Counters counters_;
   // Minimum time between two intermediate shapes (stage ends are always reported).
   static constexpr std::chrono::milliseconds shapeInterval{100};

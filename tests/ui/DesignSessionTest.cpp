@@ -214,7 +214,7 @@ private slots:
     session_->setTarget(stature_, stature);
     waitForFinal();
     const auto& r = session_->result()->result;
-    const Measurer& m = *loaded().measurer;
+    const Measurer& m = test::testMeasurer();
     QVERIFY(std::abs(m.measure(waist_, r.vertices) - waist) < 1.0);
     QVERIFY(std::abs(m.measure(stature_, r.vertices) - stature) < 1.0);
     QVERIFY(!r.measurements[std::size_t(waist_)].inferred);

@@ -84,7 +84,7 @@ private:
     QTRY_VERIFY_WITH_TIMEOUT(session().isFinal(), 20000);
     QCoreApplication::processEvents();
   }
-  double measured(int i) { return loaded().measurer->measure(i, session().result()->result.vertices); }
+  double measured(int i) { return test::testMeasurer().measure(i, session().result()->result.vertices); }
 
   // Runs `action`, expecting it to open a modal message box; returns the box's text.
   QString dialogTextOf(const std::function<void()>& action) {
@@ -372,7 +372,7 @@ private slots:
     QCOMPARE(second.session().targets()[std::size_t(waist_)], std::optional<double>(880.0));
     QVERIFY(second.windowTitle().contains("lost.mensura-design.json"));
     QTRY_VERIFY_WITH_TIMEOUT(second.session().isFinal(), 20000);
-    QVERIFY(std::abs(loaded().measurer->measure(stature_, second.session().result()->result.vertices) -
+    QVERIFY(std::abs(test::testMeasurer().measure(stature_, second.session().result()->result.vertices) -
                      1800.0) < 1.0);
 
     second.session().setTarget(waist_, 900.0);

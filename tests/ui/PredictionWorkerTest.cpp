@@ -2,6 +2,8 @@
 // failures are reported without taking the worker down.
 #include "ui/PredictionWorker.h"
 
+#include "core/measure/Measurer.h"
+
 #include "TestPopulation.h"
 
 #include <QSignalSpy>
@@ -39,7 +41,7 @@ class PredictionWorkerTest : public QObject {
 private slots:
   void resultMeetsTheTarget() {
     PredictionWorker worker;
-    worker.setModel(fixture().predictor, fixture().measurer);
+    worker.setModel(fixture().predictor);
     QSignalSpy shapes(&worker, &PredictionWorker::shapeReady);
     QSignalSpy finished(&worker, &PredictionWorker::finished);
     QSignalSpy failed(&worker, &PredictionWorker::failed);
@@ -52,7 +54,9 @@ private slots:
     const double measured = fixture().measurer->measure(waist(), output->result.vertices);
     QVERIFY2(std::abs(measured - mean * 1.08) < 1.0,
              qPrintable(QString("measured %1, target %2").arg(measured).arg(mean * 1.08)));
-    QCOMPARE(int(output->linearisations.size()), fixture().model->measurementCount());
+    // The result carries the final shape's linearisations, which the overlays draw.
+    QCOMPARE(int(output->result.linearisations.size()), fixture().model->measurementCount());
+    QCOMPARE(output->result.linearisations[std::size_t(waist())].value, measured);
     // The feature-analysis shape came first, before the refinement.
     QVERIFY(shapes.count() >= 2);
     QCOMPARE(shapes.at(0).at(1).value<Stage>(), Stage::FeatureAnalysis);
@@ -61,7 +65,7 @@ private slots:
 
   void rapidRequestsCoalesce() {
     PredictionWorker worker;
-    worker.setModel(fixture().predictor, fixture().measurer);
+    worker.setModel(fixture().predictor);
     QSignalSpy finished(&worker, &PredictionWorker::finished);
     const double mean = fixture().model->measurementStatistics.mean(waist());
     quint64 last = 0;
@@ -85,7 +89,7 @@ private slots:
 
   void cancellationStopsTheJob() {
     PredictionWorker worker;
-    worker.setModel(fixture().predictor, fixture().measurer);
+    worker.setModel(fixture().predictor);
     QSignalSpy cancelled(&worker, &PredictionWorker::cancelled);
     QSignalSpy finished(&worker, &PredictionWorker::finished);
     QSignalSpy failed(&worker, &PredictionWorker::failed);
@@ -111,7 +115,7 @@ private slots:
 
   void failureIsReportedAndTheWorkerGoesOn() {
     PredictionWorker worker;
-    worker.setModel(fixture().predictor, fixture().measurer);
+    worker.setModel(fixture().predictor);
     QSignalSpy failed(&worker, &PredictionWorker::failed);
     QSignalSpy finished(&worker, &PredictionWorker::finished);
     worker.request(waistTarget(-5.0), {}); // not a length: the predictor refuses it
