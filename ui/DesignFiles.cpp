@@ -151,12 +151,12 @@ bool DesignFiles::exportReport(const QString& file) {
     return false;
   }
   if (!tryReport(tr("Could not export the report"), [&] {
-        const Report report =
-            makeReport(session_.model(), session_.result()->result, session_.design());
+        const PredictionResult& result = session_.result()->result;
         if (file.endsWith(".json", Qt::CaseInsensitive))
-          writeJsonFile(file.toStdString(), reportToJson(report));
+          writeJsonFile(file.toStdString(), reportToJson(session_.model(), result, session_.design()));
         else
-          writeFileAtomically(file.toStdString(), reportToCsv(report, session_.unit()));
+          writeFileAtomically(file.toStdString(),
+                              reportToCsv(session_.model(), result, session_.unit()));
       }))
     return false;
   emit status(tr("Exported %1").arg(file));

@@ -1,27 +1,16 @@
 #include "ui/Report.h"
 
-#include "core/io/Json.h"
-#include "core/io/PlausibilityJson.h"
+#include "core/io/PredictionReport.h"
+#include "ui/DisplayValue.h"
 
 #include <cstdio>
 
 namespace mensura::ui {
 
-Report makeReport(const Model& model, const PredictionResult& result, const Design& design) {
-  Report report;
-  report.design = design;
-  report.method = toString(result.method);
-  report.mahalanobis = result.mahalanobis;
-  report.plausibility = result.plausibility;
-  report.milliseconds =
-      result.featureAnalysis.milliseconds + result.stage1.milliseconds + result.stage2.milliseconds;
-  for (std::size_t i = 0; i < result.measurements.size(); ++i) {
-    const MeasurementDefinition& d = model.measurementSet.measurements.at(i);
-    const MeasurementOutcome& o = result.measurements[i];
-    report.rows.push_back(
-        {d.name, d.label, o.target, o.afterFeatureAnalysis, o.afterStage1, o.achieved, o.inferred});
-  }
-  return report;
+JsonValue reportToJson(const Model& model, const PredictionResult& result, const Design& design) {
+  JsonValue doc = predictionReportToJson(model, design.parameters, result, "designer");
+  doc.set("design", designToJson(design));
+  return doc;
 }
 
 namespace {
@@ -40,46 +29,22 @@ std::string number(double v, int decimals) {
 }
 } // namespace
 
-std::string reportToCsv(const Report& report, LengthUnit unit) {
-  const std::string u = symbol(unit);
-  const int d = displayDecimals(unit) + 1;
-  std::string out = "measurement,label,source,target_" + u + ",feature_analysis_" + u + ",stage1_" +
-                    u + ",achieved_" + u + ",error_mm,error_percent\n";
-  for (const ReportRow& r : report.rows) {
-    const auto in = [&](double mm) { return number(fromMillimetres(mm, unit), d); };
-    out += csvText(r.name) + "," + csvText(r.label) + "," + (r.inferred ? "inferred" : "set") +
-           "," + in(r.target) + "," + in(r.afterFeatureAnalysis) + "," + in(r.afterStage1) + "," +
-           in(r.achieved) + "," + number(r.error(), 3) + "," +
-           number(r.target > 0 ? 100.0 * r.error() / r.target : 0.0, 3) + "\n";
+std::string reportToCsv(const Model& model, const PredictionResult& result, LengthUnit unit) {
+  // Each row says its unit: lengths in the chosen one, a mass in kg or lb.
+  std::string out = "measurement,label,source,unit,target,feature_analysis,stage1,achieved,"
+                    "error,error_percent\n";
+  for (std::size_t i = 0; i < result.measurements.size(); ++i) {
+    const MeasurementDefinition& d = model.measurementSet.measurements.at(i);
+    const MeasurementOutcome& o = result.measurements[i];
+    const DisplayScale scale = displayScale(d, unit);
+    const auto in = [&](double stored) { return number(stored * scale.perStored, scale.decimals + 1); };
+    out += csvText(d.name) + "," + csvText(d.label) + "," + (o.inferred ? "inferred" : "set") +
+           "," + scale.symbol.toStdString() + "," + in(o.target) + "," +
+           in(o.afterFeatureAnalysis) + "," + in(o.afterStage1) + "," + in(o.achieved) + "," +
+           number(o.error() * scale.perStored, scale.decimals + 2) + "," +
+           number(o.target > 0 ? 100.0 * o.error() / o.target : 0.0, 3) + "\n";
   }
   return out;
-}
-
-JsonValue reportToJson(const Report& report) {
-  JsonValue root = JsonValue::object();
-  root.set("format", "mensura-report");
-  root.set("version", 1);
-  root.set("units", "mm");
-  root.set("method", report.method);
-  root.set("mahalanobis", report.mahalanobis);
-  root.set("milliseconds", report.milliseconds);
-  root.set("plausibility", plausibilityToJson(report.plausibility));
-  root.set("design", designToJson(report.design));
-  JsonValue rows = JsonValue::array();
-  for (const ReportRow& r : report.rows) {
-    JsonValue row = JsonValue::object();
-    row.set("name", r.name);
-    row.set("label", r.label);
-    row.set("source", r.inferred ? "inferred" : "set");
-    row.set("target", r.target);
-    row.set("afterFeatureAnalysis", r.afterFeatureAnalysis);
-    row.set("afterStage1", r.afterStage1);
-    row.set("achieved", r.achieved);
-    row.set("error", r.error());
-    rows.push(std::move(row));
-  }
-  root.set("measurements", std::move(rows));
-  return root;
 }
 
 } // namespace mensura::ui

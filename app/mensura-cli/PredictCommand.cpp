@@ -2,9 +2,9 @@
 //   --measurements M.json            {"units":"mm","values":{"stature":1755,...}}
 //   --csv FILE --row N               one ANSUR II style row, through the ANSUR column mapping
 //   --csv FILE --all --out-dir DIR   every row, in parallel over the cores
-// --report R.json: per measurement the target (or "inferred"), the value after feature
-// analysis, after stage 1 and at the end, the final absolute error; the time and iterations of
-// each stage and the Mahalanobis distance of the result's projection onto the PCA space.
+// --report R.json: the prediction report of core/io/PredictionReport.h (per measurement the
+// target and its source, the value after each stage, the error; per stage its time and
+// iterations; the plausibility and the Mahalanobis distance).
 #include "CommandLine.h"
 #include "CommonOptions.h"
 #include "ExportFlags.h"
@@ -21,7 +21,7 @@
 #include "core/io/MeasurementTargetsFile.h"
 #include "core/io/MeshExport.h"
 #include "core/io/ModelFile.h"
-#include "core/io/PlausibilityJson.h"
+#include "core/io/PredictionReport.h"
 #include "core/io/UniqueFileNames.h"
 #include "core/model/TargetContradictions.h"
 #include "core/population/BuiltInPopulation.h"
@@ -39,77 +39,6 @@ namespace mensura::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-JsonValue reportOf(const Model& model, const PredictionParameters& p, const PredictionResult& r,
-                   const std::string& source) {
-  JsonValue doc = JsonValue::object();
-  doc.set("model", model.name);
-  doc.set("input", source);
-  doc.set("method", toString(r.method));
-  JsonValue& par = doc.set("parameters", JsonValue::object());
-  par.set("l", p.l);
-  par.set("lambda", p.lambda);
-  par.set("s", p.s);
-  par.set("maxIterations", p.maxIterations);
-  par.set("gradientTolerance", p.gradientTolerance);
-  par.set("relativeEnergyTolerance", p.relativeEnergyTolerance);
-  par.set("lengthTolerance", p.lengthTolerance);
-  par.set("misfitShare", p.misfitShare);
-  par.set("stage2Solver", toString(p.stage2Solver));
-  doc.set("units", "mm");
-  JsonValue& list = doc.set("measurements", JsonValue::array());
-  for (std::size_t i = 0; i < r.measurements.size(); ++i) {
-    const MeasurementOutcome& o = r.measurements[i];
-    const MeasurementDefinition& m = model.measurementSet.measurements[i];
-    JsonValue& e = list.push(JsonValue::object());
-    e.set("name", m.name);
-    e.set("kind", toString(m.kind()));
-    if (o.inferred) {
-      e.set("target", "inferred");
-      e.set("inferredValue", o.target);
-      e.set("inferredSd", o.inferredSd);
-    } else {
-      e.set("target", o.target);
-    }
-    e.set("afterFeatureAnalysis", o.afterFeatureAnalysis);
-    e.set("afterStage1", o.afterStage1);
-    e.set("final", o.achieved);
-    if (!o.inferred) e.set("absError", std::abs(o.error()));
-    if (o.defect != MeasurementDefect::None) e.set("defect", describe(o.defect));
-  }
-  JsonValue& stages = doc.set("stages", JsonValue::object());
-  const auto stage = [&](const char* name, const StageReport& s) -> JsonValue& {
-    JsonValue& v = stages.set(name, JsonValue::object());
-    v.set("ms", s.milliseconds);
-    v.set("iterations", s.iterations);
-    v.set("finalEnergy", s.finalEnergy);
-    v.set("rejected", s.rejected);
-    if (s.rejected) v.set("rejectedBecause", s.rejectedBecause);
-    if (!s.retriedBecause.empty()) v.set("retriedBecause", s.retriedBecause);
-    return v;
-  };
-  stage("featureAnalysis", r.featureAnalysis);
-  stage("stage1", r.stage1);
-  JsonValue& stage2 = stage("stage2", r.stage2);
-  stage2.set("lambda", r.stage2.lambda);
-  doc.set("mahalanobis", r.mahalanobis);
-  doc.set("plausibility", plausibilityToJson(r.plausibility));
-  JsonValue& contradictions = doc.set("contradictions", JsonValue::array());
-  Targets given(r.measurements.size());
-  for (std::size_t i = 0; i < r.measurements.size(); ++i)
-    if (!r.measurements[i].inferred) given[i] = r.measurements[i].target;
-  for (const TargetContradiction& c : findTargetContradictions(model, given))
-    contradictions.push(c.describe(model, given));
-  JsonValue& adjusted = doc.set("adjustedTargets", JsonValue::array());
-  for (const TargetAdjustment& a : r.adjustedTargets) {
-    JsonValue& e = adjusted.push(JsonValue::object());
-    e.set("name", model.measurementSet.measurements[std::size_t(a.measurement)].name);
-    e.set("given", a.given);
-    e.set("fitted", a.fitted);
-    e.set("reason", a.reason);
-  }
-  return doc;
-}
 
 void printSummary(const Model& model, const PredictionParameters& p, const PredictionResult& r) {
   std::printf("%-30s %10s %10s %10s %10s %9s\n", "measurement", "target", "fa", "stage 1",
@@ -308,7 +237,7 @@ int predictAll(const CommandLine& cl, ModelChoice& models, const PredictionParam
     const PredictionResult r = predictors.at(&model).predict(targets[row], p);
     exportMesh(dir / files[row], {r.vertices, model.faces}, axesOf(model), exporting);
     ++written;
-    reports[row] = reportOf(model, p, r, table.source() + " row " + std::to_string(row + 1));
+    reports[row] = predictionReportToJson(model, p, r, table.source() + " row " + std::to_string(row + 1));
     reports[row].set("mesh", (dir / files[row]).string());
   };
   try {
@@ -402,7 +331,7 @@ int runPredict(int argc, char** argv) {
   const PredictionResult r =
       Predictor(model, false).predict(targets, p); // stage 2 factorises on first use
   exportMesh(cl.text("out"), {r.vertices, model->faces}, axesOf(*model), exporting);
-  if (cl.given("report")) writeJsonFile(cl.text("report"), reportOf(*model, p, r, source));
+  if (cl.given("report")) writeJsonFile(cl.text("report"), predictionReportToJson(*model, p, r, source));
   if (!cl.given("quiet")) printSummary(*model, p, r);
   return 0;
 }

@@ -4,4 +4,4 @@ target_sources(mensura_core PRIVATE AtomicFile.cpp AtomicFolder.cpp FileBytes.cp
 target_sources(mensura_core PRIVATE Json.cpp CsvTable.cpp MeasurementSetFile.cpp TrainingSetFile.cpp
   UniqueFileNames.cpp)
 target_sources(mensura_core PRIVATE ModelFile.cpp MeasurementTargetsFile.cpp
-  PredictionParametersJson.cpp PlausibilityJson.cpp) # pipeline
+  PredictionParametersJson.cpp PlausibilityJson.cpp PredictionReport.cpp) # pipeline

@@ -75,6 +75,8 @@ private slots:
 
     const JsonDocument report = readJsonFile(file("c2-report.json").toStdString());
     const JsonNode root = report.root();
+    QCOMPARE(root.get("format").asString(), std::string("mensura-report")); // the designer's too
+    QCOMPARE(root.get("version").asNumber(), 2.0);
     QCOMPARE(root.get("method").asString(), std::string("full"));
     const JsonNode list = root.get("measurements");
     QCOMPARE(list.size(), std::size_t{9});
@@ -82,12 +84,15 @@ private slots:
     for (std::size_t i = 0; i < list.size(); ++i) {
       const JsonNode m = list.at(i);
       if (m.get("name").asString() != "stature") {
-        QCOMPARE(m.get("target").asString(), std::string("inferred"));
+        QCOMPARE(m.get("source").asString(), std::string("inferred"));
+        QVERIFY(m.get("inferredSd").asNumber() >= 0.0); // 0 where stature fixes it
         continue;
       }
       sawStature = true;
+      QCOMPARE(m.get("source").asString(), std::string("set"));
       QCOMPARE(m.get("target").asNumber(), 1200.0);
-      QVERIFY(m.get("absError").asNumber() < 0.05);
+      QCOMPARE(m.get("error").asNumber(), m.get("achieved").asNumber() - 1200.0);
+      QVERIFY(std::abs(m.get("error").asNumber()) < 0.05);
     }
     QVERIFY(sawStature);
     for (const char* stage : {"featureAnalysis", "stage1", "stage2"})
@@ -107,8 +112,8 @@ private slots:
     const JsonDocument report = readJsonFile(file("measured-report.json").toStdString());
     const JsonNode list = report.root().get("measurements");
     for (std::size_t i = 0; i < list.size(); ++i) // every measurement was a target, and is met
-      QVERIFY2(list.at(i).get("target").type() == JsonValue::Type::Number &&
-                   list.at(i).get("absError").asNumber() < 0.5,
+      QVERIFY2(list.at(i).get("source").asString() == "set" &&
+                   std::abs(list.at(i).get("error").asNumber()) < 0.5,
                list.at(i).get("name").asString().c_str());
   }
 
@@ -143,7 +148,7 @@ private slots:
     const JsonNode list = report.root().get("measurements");
     for (std::size_t i = 0; i < list.size(); ++i)
       if (list.at(i).get("name").asString() == "stature")
-        QVERIFY(list.at(i).get("absError").asNumber() < 0.05);
+        QVERIFY(std::abs(list.at(i).get("error").asNumber()) < 0.05);
   }
 
   // The table says what its * means.

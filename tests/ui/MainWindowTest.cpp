@@ -4,6 +4,7 @@
 #include "ui/MainWindow.h"
 
 #include "LoadedTestModel.h"
+#include "core/io/Json.h"
 #include "core/io/MeshFile.h"
 #include "core/io/TrainingSetFile.h"
 #include "ui/BodyView.h"
@@ -240,8 +241,18 @@ private slots:
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QStringList lines = QString(f.readAll()).split('\n', Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), session().count() + 1);
-    QVERIFY(lines[0].startsWith("measurement,label,source"));
-    QVERIFY(lines.filter("waist_circumference,").first().contains(",set,"));
+    QVERIFY(lines[0].startsWith("measurement,label,source,unit"));
+    QVERIFY(lines.filter("waist_circumference,").first().contains(",set," + QString(symbol(session().unit())) + ","));
+    QVERIFY(lines.filter("body_mass,").first().contains(",kg,")); // a mass is never in cm
+    // The JSON is core's prediction report, with the design.
+    const JsonDocument doc = readJsonFile(json.toStdString());
+    QCOMPARE(doc.root().get("format").asString(), std::string("mensura-report"));
+    QCOMPARE(doc.root().get("version").asNumber(), 2.0);
+    QVERIFY(doc.root().get("design").has("targets"));
+    const JsonNode rows = doc.root().get("measurements");
+    QCOMPARE(int(rows.size()), session().count());
+    QCOMPARE(rows.at(std::size_t(waist_)).get("source").asString(), std::string("set"));
+    QCOMPARE(rows.at(std::size_t(waist_)).get("target").asNumber(), 850.0);
   }
 
   void designsRoundTrip() {

@@ -26,3 +26,4 @@ add_test(NAME CylinderSetIsItsGeneratorsOutput COMMAND ${CMAKE_COMMAND}
   -DGENERATOR=$<TARGET_FILE:make-cylinder-set> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cylinder-set
   -DCOMMITTED=${MENSURA_TEST_DATA_DIR}/sets/cylinders
   -P ${CMAKE_CURRENT_SOURCE_DIR}/CompareGeneratedSet.cmake)
+mensura_add_test(PredictionReportTest SOURCES PredictionReportTest.cpp)
