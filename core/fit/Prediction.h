@@ -107,7 +107,8 @@ struct StageReport {
   double cpuMilliseconds = 0.0; // CPU time of the predicting thread: holds on a busy machine
   int iterations = 0; // summed over the relinearisations
   double finalEnergy = 0.0; // of the last optimisation
-  // Sum over the given targets of (achieved - target)^2 at the stage's result, mm^2: each stage
+  // Sum over the given targets of (achieved - target)^2 at the stage's result, mm^2 (a mass as
+  // its lengthEquivalent): each stage
   // must do at least as well as the one before.
   double misfit = 0.0;
   // The stage's own result was not kept: its shape had a girth that was not one closed loop,

@@ -47,7 +47,8 @@ void checkParameters(const PredictionParameters& p) {
 struct Measured {
   std::vector<Linearisation> linearisations; // all measurements, model order
   Eigen::VectorXd values;
-  // Sum over the given targets of (value - target)^2, mm^2: the misfit by which a stage must do
+  // Sum over the given targets of (value - target)^2, mm^2 (a mass as its lengthEquivalent, so
+  // that kilograms do not add to millimetres): the misfit by which a stage must do
   // at least as well as the one before. Not E_m, which weighs a measurement by the square of
   // its segments' lengths, so that a stature 0.1 mm closer outweighed an arm girth (a
   // composite of short path segments) 200 mm off on the built-in population.
