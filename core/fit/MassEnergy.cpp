@@ -8,12 +8,14 @@
 namespace mensura {
 
 MassEnergy::MassEnergy(const Faces& faces, const MassDefinition& mass, double targetKg,
-                       EnergyWeighting weighting)
+                       EnergyWeighting weighting, double stiffness)
     : faces_(faces), kgPerMm3_(mass.kilogramsPerCubicMillimetre()), targetKg_(targetKg) {
-  if (!(targetKg > 0.0) || !(kgPerMm3_ > 0.0))
-    throw std::invalid_argument("MassEnergy: the target mass and the density must be positive");
+  if (!(targetKg > 0.0) || !(kgPerMm3_ > 0.0) || !(stiffness > 0.0))
+    throw std::invalid_argument(
+        "MassEnergy: the target mass, the density and the stiffness must be positive");
   targetSide_ = std::cbrt(targetKg / kgPerMm3_);
-  scale_ = weighting == EnergyWeighting::PerMeasurement ? 1.0 / (2.0 * targetSide_) : 1.0;
+  scale_ = stiffness *
+           (weighting == EnergyWeighting::PerMeasurement ? 1.0 / (2.0 * targetSide_) : 1.0);
 }
 
 double MassEnergy::massOf(const Vertices& mesh) const {

@@ -16,9 +16,9 @@ namespace mensura {
 class MassEnergy {
 public:
   // faces: in, the closed topology, kept by reference (must outlive this object);
-  // mass: in, its density; targetKg: in, > 0.
+  // mass: in, its density; targetKg: in, > 0; stiffness: in, > 0, a further factor on r.
   MassEnergy(const Faces& faces, const MassDefinition& mass, double targetKg,
-             EnergyWeighting weighting);
+             EnergyWeighting weighting, double stiffness = 1.0);
 
   // r at `mesh` (all vertices) and, when `gradient` is not null, dr/dX (resized to mesh).
   double residual(const Vertices& mesh, Vertices* gradient = nullptr) const;

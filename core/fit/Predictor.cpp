@@ -124,10 +124,10 @@ struct Call {
   }
 
   // The term of the given body mass, if one is given (a set defines at most one).
-  std::optional<MassEnergy> massEnergy(EnergyWeighting weighting) const {
+  std::optional<MassEnergy> massEnergy(EnergyWeighting weighting, double stiffness = 1.0) const {
     for (std::size_t g = 0; g < given.size(); ++g)
       if (const auto* mass = std::get_if<MassDefinition>(&definition(given[g]).shape))
-        return MassEnergy(model.faces, *mass, givenValues[g], weighting);
+        return MassEnergy(model.faces, *mass, givenValues[g], weighting, stiffness);
     return std::nullopt;
   }
 
@@ -156,6 +156,9 @@ struct Call {
     return energyOf(all, at, weighting);
   }
 };
+
+// Stage 2's factor on the per-measurement residual of a body mass (see vertexStageWith).
+constexpr double kStage2MassStiffness = 14.0;
 
 // Keeps a stage's result only if its shape is sound and fits the targets no worse than the
 // stage's start; otherwise says why not, and the caller keeps the start.
@@ -399,7 +402,14 @@ Predictor::Impl::State Predictor::Impl::vertexStageWith(const Call& call, const 
   Vertices x = reference;
   std::optional<MeasurementEnergy> energy =
       call.energyOf(start.measured.linearisations, x, EnergyWeighting::Paper);
-  const std::optional<MassEnergy> mass = call.massEnergy(EnergyWeighting::Paper);
+  // Stage 2 weighs segments as the paper does, where a mass taken as one segment of its cube
+  // side (about 430 mm) outweighs a girth by 10^5 per mm: a weight that disagreed with the
+  // girths (ANSUR men row 3217, every measurement given) was met by pulling a girth 46 mm off.
+  // Instead a 1 % weight error costs what a 10 mm girth error does, issue 13's and 17's limits:
+  // a girth of ~100 hull segments costs ~4 per mm^2, so the cube side's ~1.4 mm per 1 % gets a
+  // stiffness of sqrt(4 (10 / 1.4)^2) ~ 14 on its per-measurement residual.
+  const std::optional<MassEnergy> mass =
+      call.massEnergy(EnergyWeighting::PerMeasurement, kStage2MassStiffness);
   for (int r = 0; r < parameters.s && energy; ++r) {
     call.cancel.throwIfCancelled();
     const VertexFit stage(topology, smoothness, solver, *energy, reference, lambda,

@@ -29,6 +29,9 @@ private slots:
                                     EnergyWeighting::PerMeasurement);
     QVERIFY(std::abs(perMeasurement.residual(b.vertices) - (1e4 - 4e4) / 400.0) < 1e-9);
     QVERIFY(std::abs(perMeasurement.value(b.vertices) - 75.0 * 75.0) < 1e-6);
+    // A stiffness multiplies the residual (stage 2 weighs a weight as a girth, Predictor.cpp).
+    const MassEnergy stiff(b.faces, MassDefinition{1000.0}, 8.0, EnergyWeighting::PerMeasurement, 14.0);
+    QVERIFY(std::abs(stiff.residual(b.vertices) - 14.0 * perMeasurement.residual(b.vertices)) < 1e-9);
     // Negligible: c off c_t by 1e-6 of it, (2 eps c_t^2 scale)^2.
     QVERIFY(std::abs(perMeasurement.negligibleValue(1e-6) - std::pow(2e-6 * 4e4 / 400, 2)) < 1e-18);
   }
@@ -55,6 +58,8 @@ private slots:
                              MassEnergy(b.faces, MassDefinition{1000.0}, 0.0, EnergyWeighting::Paper));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              MassEnergy(b.faces, MassDefinition{-1.0}, 1.0, EnergyWeighting::Paper));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             MassEnergy(b.faces, MassDefinition{1000.0}, 1.0, EnergyWeighting::Paper, 0.0));
   }
 };
 
