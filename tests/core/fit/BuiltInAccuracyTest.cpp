@@ -46,12 +46,15 @@ private slots:
             m.kind() == MeasurementKind::Circumference || m.kind() == MeasurementKind::Composite;
         const double error = std::abs(o.error()),
                      faError = std::abs(o.afterFeatureAnalysis - o.target);
-        const QString what = QString("subject %1 %2: full %3 mm, fa %4 mm")
+        const QString what = QString("subject %1 %2: full %3, fa %4 (mm, or kg for a mass)")
                                  .arg(s)
                                  .arg(QString::fromStdString(m.name))
                                  .arg(error)
                                  .arg(faError);
-        QVERIFY2(error <= (girth ? 2.0 : 0.05), qPrintable(what));
+        // A weight to 0.1 % (0.07 kg at 70 kg, below a scale's 0.1 kg): stage 2 weighs it as
+        // a girth, not as one stiff segment (Predictor.cpp, kStage2MassStiffness).
+        const double limit = m.isMass() ? 1e-3 * o.target : girth ? 2.0 : 0.05;
+        QVERIFY2(error <= limit, qPrintable(what));
         // Never worse per measurement, up to 0.01 mm: feature analysis may land within a few
         // micrometres of one target by chance, below what the refinement stages resolve.
         QVERIFY2(error <= faError + 0.01, qPrintable(what));
