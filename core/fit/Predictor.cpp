@@ -341,7 +341,9 @@ Predictor::Impl::State Predictor::Impl::guardStage1(const Call& call, const Stat
   const Plausibility before = assess(start);
   std::vector<std::string> broke = newFailures(body, before);
   if (broke.empty()) return result;
-  for (const double t : {0.5, 0.25}) {
+  // From the longest step back: stage 2 meets what stage 1 leaves, and a half step left a
+  // woman's waist 22 mm off, further than stage 2 could go without pulling a fin.
+  for (const double t : {0.75, 0.5, 0.25}) {
     State between{start.z + t * (result.z - start.z), nullptr, {}};
     between.shape = std::make_shared<const Vertices>(shapeOf(between.z));
     between.measured = call.measure(*between.shape);
