@@ -53,9 +53,10 @@ std::optional<std::string> offscreenRenderingProblem() {
     // Kept open for the process's life, not closed: an X server resets when its last client
     // leaves, and a fresh Xvfb (xvfb-run) whose only client was this check then refused VTK's
     // own connection a moment later ("bad X server connection"), in about half the runs of
-    // BodySceneTest on a busy machine. (Held in a static, so leak checkers see it as reachable.)
-    static Display* const keptOpen = display;
-    (void)keptOpen;
+    // BodySceneTest on a busy machine. It is closed at exit.
+    static Display* keptOpen = nullptr;
+    keptOpen = display;
+    std::atexit([] { XCloseDisplay(keptOpen); });
     return std::nullopt;
   }();
   return problem;
