@@ -14,6 +14,7 @@
 #include "core/eval/AnsurSample.h"
 #include "core/fit/Predictor.h"
 #include "core/io/AtomicFile.h"
+#include "core/io/ModelFile.h"
 #include "core/population/BuiltInPopulation.h"
 
 #include <algorithm>
@@ -109,6 +110,8 @@ int runBenchMass(int argc, char** argv) {
       .option("rows", "N", "rows per sex, picked by a seeded shuffle", "500")
       .option("seed", "N", "of the shuffle", "1")
       .option("threads", "N", "parallel predictions; 0 = one per core", "0")
+      .option("model-female", "MODEL", "instead of the built-in women (another resolution, say)", "")
+      .option("model-male", "MODEL", "instead of the built-in men", "")
       .option("out", "FILE.md", "also write the report there", "");
   if (!cl.parse(argc, argv)) return 0;
   const int rows = cl.integer("rows", 1, 10000);
@@ -119,10 +122,15 @@ int runBenchMass(int argc, char** argv) {
   std::string text = "# Body weight on real people\n\n";
   double pooledMw = 0.0, pooledMm = 0.0, pooledDensity = 0.0; // both sexes' least squares
   for (const synth::SexMix sex : {synth::SexMix::Female, synth::SexMix::Male}) {
-    const std::shared_ptr<const Model> model = builtInModel(
-        sex, defaultModelCacheDirectory(), [&](const std::string& step, int done, int total) {
-          progress.update(std::string(toString(sex)) + " model: " + step, done, total);
-        });
+    const std::string file =
+        cl.text(sex == synth::SexMix::Female ? "model-female" : "model-male");
+    const std::shared_ptr<const Model> model =
+        !file.empty() ? std::make_shared<const Model>(readModel(file))
+                      : builtInModel(sex, defaultModelCacheDirectory(),
+                                     [&](const std::string& step, int done, int total) {
+                                       progress.update(std::string(toString(sex)) + " model: " + step,
+                                                       done, total);
+                                     });
     progress.clear();
     const MeasurementSet& set = model->measurementSet;
     int massIndex = -1;
