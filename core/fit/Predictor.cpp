@@ -546,6 +546,43 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
         judged = std::move(judgedAgain);
       }
     }
+    // Still rejected with a weight given: the weight may be what the lengths and girths cannot
+    // meet together on this population (ANSUR men row 1827, every measurement given through a
+    // small model: buttock 61 mm off with the weight, within 5 mm without). Both stages run
+    // again without it, and that body is kept if it fits all the targets, the weight counted as
+    // its cube side, better: the weight yields, and the report shows by how much.
+    if (result.stage2.rejected && call.massEnergy(EnergyWeighting::Paper)) {
+      Call relaxed = call;
+      for (std::size_t g = 0; g < relaxed.given.size(); ++g)
+        if (relaxed.definition(relaxed.given[g]).isMass()) {
+          relaxed.given.erase(relaxed.given.begin() + std::ptrdiff_t(g));
+          relaxed.givenValues.erase(relaxed.givenValues.begin() + std::ptrdiff_t(g));
+          break;
+        }
+      if (relaxed.fitting()) {
+        StageReport relaxedStage1, relaxedStage2;
+        std::optional<Plausibility> judgedRelaxed;
+        State start = guardStage1(relaxed, featureAnalysisState,
+                                  shapeSpaceStage(relaxed, featureAnalysisState, relaxedStage1,
+                                                  EnergyWeighting::PerMeasurement),
+                                  relaxedStage1);
+        State other = vertexStage(relaxed, start, relaxedStage2, judgedRelaxed);
+        other.measured = call.measure(*other.shape); // the misfit with the weight counted
+        if (!relaxedStage2.rejected && other.measured.misfit < state.measured.misfit) {
+          relaxedStage2.iterations += result.stage2.iterations;
+          relaxedStage2.retriedBecause =
+              "with the weight: " + result.stage2.rejectedBecause +
+              "; the lengths and girths fitted without the weight, which yields";
+          result.stage2 = relaxedStage2;
+          result.stage1.iterations += relaxedStage1.iterations;
+          result.stage1Vertices = *start.shape;
+          record(State{start.z, start.shape, call.measure(*start.shape)},
+                 &MeasurementOutcome::afterStage1);
+          state = std::move(other);
+          judged = std::move(judgedRelaxed);
+        }
+      }
+    }
     stage2.stop(result.stage2);
     result.stage2.misfit = state.measured.misfit;
     record(state, &MeasurementOutcome::achieved);
