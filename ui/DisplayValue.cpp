@@ -18,9 +18,11 @@ QString formatBodyMassIndex(double kg, double statureMm) {
   const double bmi = kg / std::pow(statureMm / 1000.0, 2);
   // WHO's adult classes, on the value as shown.
   const double shown = std::round(bmi * 10.0) / 10.0;
-  const char* band = shown < 18.5 ? "underweight" : shown < 25.0 ? "normal"
-                     : shown < 30.0 ? "overweight" : "obese";
-  return QString("BMI %1 (%2)").arg(bmi, 0, 'f', 1).arg(QObject::tr(band));
+  const QString band = shown < 18.5   ? QObject::tr("underweight")
+                       : shown < 25.0 ? QObject::tr("normal")
+                       : shown < 30.0 ? QObject::tr("overweight")
+                                      : QObject::tr("obese");
+  return QString("BMI %1 (%2)").arg(bmi, 0, 'f', 1).arg(band);
 }
 
 QString formatValue(const MeasurementDefinition& measurement, double stored,

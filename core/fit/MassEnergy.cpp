@@ -31,12 +31,10 @@ double MassEnergy::residualOfVolume(double volume, double* derivative) const {
 }
 
 double MassEnergy::residual(const Vertices& mesh, Vertices* gradient) const {
+  if (!gradient) return residualOfVolume(enclosedVolume(faces_, mesh));
   double dr = 0.0;
-  const double r = residualOfVolume(enclosedVolume(faces_, mesh), &dr);
-  if (gradient) {
-    enclosedVolumeGradient(faces_, mesh, *gradient);
-    *gradient *= dr;
-  }
+  const double r = residualOfVolume(enclosedVolumeGradient(faces_, mesh, *gradient), &dr);
+  *gradient *= dr;
   return r;
 }
 

@@ -123,6 +123,10 @@ struct Call {
     return model.measurementSet.measurements[std::size_t(i)];
   }
 
+  bool weightGiven() const {
+    return std::any_of(given.begin(), given.end(), [&](int i) { return definition(i).isMass(); });
+  }
+
   // The term of the given body mass, if one is given (a set defines at most one).
   std::optional<MassEnergy> massEnergy(EnergyWeighting weighting, double stiffness = 1.0) const {
     for (std::size_t g = 0; g < given.size(); ++g)
@@ -551,7 +555,7 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     // small model: buttock 61 mm off with the weight, within 5 mm without). Both stages run
     // again without it, and that body is kept if it fits all the targets, the weight counted as
     // its cube side, better: the weight yields, and the report shows by how much.
-    if (result.stage2.rejected && call.massEnergy(EnergyWeighting::Paper)) {
+    if (result.stage2.rejected && call.weightGiven()) {
       Call relaxed = call;
       for (std::size_t g = 0; g < relaxed.given.size(); ++g)
         if (relaxed.definition(relaxed.given[g]).isMass()) {

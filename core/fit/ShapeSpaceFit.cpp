@@ -45,9 +45,8 @@ ShapeSpaceFit::ShapeSpaceFit(const ShapeSpace& space, const ScaledBasis& scaled,
   mass_ = &mass;
   massAt_ = at;
   const Vertices mesh = shapeFromNormalised(space, scaled, at);
-  volumeAt_ = enclosedVolume(mass.faces(), mesh);
   Vertices dv;
-  enclosedVolumeGradient(mass.faces(), mesh, dv);
+  volumeAt_ = enclosedVolumeGradient(mass.faces(), mesh, dv);
   volumeSlope_.resize(scaled.cols());
   multiplyTransposed(scaled.data(), scaled.rows(), scaled.cols(), dv.data(), volumeSlope_.data());
 }

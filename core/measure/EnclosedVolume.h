@@ -16,7 +16,7 @@ double enclosedVolume(const Faces& faces, const Vertices& vertices);
 // d enclosedVolume / d V, one row per vertex (dense: every vertex of a face moves the volume).
 // For a closed mesh it is the sum over the faces around each vertex of (b x c) / 6 with b, c the
 // face's other two corners in order, which the reference point drops out of.
-// gradient: out, resized to vertices.rows() x 3.
-void enclosedVolumeGradient(const Faces& faces, const Vertices& vertices, Vertices& gradient);
+// gradient: out, resized to vertices.rows() x 3. Returns the volume too, from the same pass.
+double enclosedVolumeGradient(const Faces& faces, const Vertices& vertices, Vertices& gradient);
 
 } // namespace mensura

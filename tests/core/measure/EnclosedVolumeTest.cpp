@@ -56,7 +56,8 @@ private slots:
     for (const TriangleMesh* mesh : std::array<const TriangleMesh*, 2>{&closed, &open}) {
       Vertices x = mesh->vertices;
       Vertices gradient;
-      enclosedVolumeGradient(mesh->faces, x, gradient);
+      const double value = enclosedVolumeGradient(mesh->faces, x, gradient);
+      QVERIFY(std::abs(value - enclosedVolume(mesh->faces, x)) < 1e-9 * std::abs(value));
       const auto volume = [&](const Vertices& v) { return enclosedVolume(mesh->faces, v); };
       double worst = 0.0, largest = 0.0;
       for (Eigen::Index v = 0; v < x.rows(); v += 7)
