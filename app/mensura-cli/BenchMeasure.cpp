@@ -1,8 +1,8 @@
 // mensura-cli bench --suite measure: how long measuring a body takes, per measurement kind.
-// Times Measurer::measureAll, and measure / linearise / gradient over the measurements of each
-// kind, on a ~30k-vertex mesh: a training set's own measurements on its template (or on --mesh),
-// or, without --set, the synthetic body-like set on the analytic body-sized test mesh (or on
-// --mesh).
+// Times Measurer::measureAll, measure / linearise / gradient over the measurements of each kind,
+// and the plausibility checks' self-intersection test, on a ~30k-vertex mesh: a training set's
+// own measurements on its template (or on --mesh), or, without --set, the synthetic body-like
+// set on the analytic body-sized test mesh (or on --mesh).
 #include "Benchmark.h"
 #include "CommandLine.h"
 
@@ -12,6 +12,7 @@
 #include "core/measure/Measurer.h"
 #include "core/measure/SyntheticMeasurementSet.h"
 #include "core/mesh/AnalyticShapes.h"
+#include "core/mesh/MeshIntersections.h"
 
 #include <cstdio>
 #include <memory>
@@ -119,6 +120,12 @@ int runBenchMeasure(int argc, char** argv) {
   });
   std::printf("\nmeasureAll: %.3f ms (min %.3f, max %.3f)\n", all.medianMs, all.minMs, all.maxMs);
   std::printf("every gradient: %.3f ms (min %.3f)\n", allGradients.medianMs, allGradients.minMs);
+  // The plausibility check's self-intersection test, which every guarded stage runs.
+  const Timing intersections = timeRepeated(repeats, [&] {
+    sink = sink + double(intersectingTriangles(vertices, subject.mesh.faces, {}, 1000).size());
+  });
+  std::printf("self-intersection test: %.3f ms (min %.3f)\n", intersections.medianMs,
+              intersections.minMs);
   return 0;
 }
 

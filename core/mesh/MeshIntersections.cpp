@@ -4,14 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <unordered_map>
+#include <limits>
 
 namespace mensura {
 
 namespace {
 
 using Vec3 = Eigen::Vector3d;
+
+constexpr double kCellEdges = 2.0; // grid cell width in mean edge lengths
 
 bool segmentCrossesTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
                             const Vec3& c) {
@@ -35,58 +36,112 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
                                                       const std::function<bool(int, int)>& consider,
                                                       int maxPairs) {
   std::vector<std::array<int, 2>> found;
-  if (f.rows() == 0) return found;
-  double edge = 0;
-  for (int i = 0; i < f.rows(); ++i) edge += (v.row(f(i, 0)) - v.row(f(i, 1))).norm();
-  const double cell = std::max(2.0 * edge / double(f.rows()), 1e-6);
-  const auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) {
-    return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
-  };
+  const auto faceCount = std::size_t(f.rows());
+  if (faceCount == 0) return found;
   const auto corner = [&](int t, int k) { return Vec3(v.row(f(t, k)).transpose()); };
-  // Each triangle's bounding box: a pair whose boxes are apart cannot cross (most pairs of a
-  // cell), which spares the six segment tests.
-  std::vector<Vec3> boxLo(std::size_t(f.rows())), boxHi(std::size_t(f.rows()));
-  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  // Each triangle's bounding box (in float, widened by a rounding step) and plane: a pair whose
+  // boxes are apart, or one of which lies wholly on one side of the other's plane, cannot cross,
+  // which spares most pairs of a cell the six segment tests.
+  std::vector<std::array<float, 6>> box(faceCount); // lo x y z, hi x y z
+  std::vector<Vec3> normal(faceCount);
+  std::vector<double> offset(faceCount);
+  double edge = 0;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
   for (int t = 0; t < f.rows(); ++t) {
-    boxLo[std::size_t(t)] = corner(t, 0).cwiseMin(corner(t, 1)).cwiseMin(corner(t, 2));
-    boxHi[std::size_t(t)] = corner(t, 0).cwiseMax(corner(t, 1)).cwiseMax(corner(t, 2));
-    const Vec3 lo = boxLo[std::size_t(t)] / cell;
-    const Vec3 hi = boxHi[std::size_t(t)] / cell;
-    for (auto i = std::int64_t(std::floor(lo.x())); i <= std::int64_t(std::floor(hi.x())); ++i)
-      for (auto j = std::int64_t(std::floor(lo.y())); j <= std::int64_t(std::floor(hi.y())); ++j)
-        for (auto k = std::int64_t(std::floor(lo.z())); k <= std::int64_t(std::floor(hi.z())); ++k)
-          grid[key(i, j, k)].push_back(t);
+    const Vec3 a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
+    const Vec3 boxLo = a.cwiseMin(b).cwiseMin(c), boxHi = a.cwiseMax(b).cwiseMax(c);
+    const auto ts = std::size_t(t);
+    for (int k = 0; k < 3; ++k) {
+      box[ts][std::size_t(k)] = std::nextafter(float(boxLo(k)), -std::numeric_limits<float>::max());
+      box[ts][std::size_t(k + 3)] = std::nextafter(float(boxHi(k)), std::numeric_limits<float>::max());
+    }
+    normal[ts] = (b - a).cross(c - a);
+    offset[ts] = normal[ts].dot(a);
+    lo = lo.cwiseMin(boxLo);
+    hi = hi.cwiseMax(boxHi);
+    edge += (a - b).norm();
   }
-  // Visit cells in a fixed order, so the result does not depend on the hash map's.
-  std::vector<std::int64_t> keys;
-  keys.reserve(grid.size());
-  for (const auto& entry : grid) keys.push_back(entry.first);
-  std::sort(keys.begin(), keys.end());
-  for (const std::int64_t k : keys) {
-    const std::vector<int>& cellFaces = grid[k];
-    for (std::size_t x = 0; x < cellFaces.size(); ++x)
-      for (std::size_t y = x + 1; y < cellFaces.size(); ++y) {
-        const int s = std::min(cellFaces[x], cellFaces[y]), t = std::max(cellFaces[x], cellFaces[y]);
+  if (!lo.allFinite() || !hi.allFinite()) return found;
+  const auto overlap = [&](std::size_t s, std::size_t t) {
+    const std::array<float, 6>& p = box[s];
+    const std::array<float, 6>& q = box[t];
+    return (p[0] <= q[3]) & (q[0] <= p[3]) & (p[1] <= q[4]) & (q[1] <= p[4]) & (p[2] <= q[5]) &
+           (q[2] <= p[5]);
+  };
+  // t's corners all strictly on one side of s's plane.
+  const auto oneSide = [&](int s, int t) {
+    const auto ss = std::size_t(s);
+    int above = 0, below = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = normal[ss].dot(corner(t, k)) - offset[ss];
+      above += d > 0;
+      below += d < 0;
+    }
+    return above == 3 || below == 3;
+  };
+  // A dense grid of cells two mean edges wide over the mesh's box (coarser where that would
+  // make more cells than a few per triangle), each triangle listed in every cell its box
+  // touches, stored by counting (no hashing, no allocation per cell).
+  double cell = std::max(kCellEdges * edge / double(faceCount), 1e-6);
+  const Vec3 extent = (hi - lo).cwiseMax(1e-9);
+  cell = std::max(cell, std::cbrt(extent.prod() / (4.0 * double(faceCount) + 64.0)));
+  const Eigen::Array3i cells = (extent / cell).array().floor().cast<int>() + 1;
+  const double perCell = 1.0 / cell;
+  const auto cellOf = [&](double x, double y, double z) {
+    const auto along = [&](double p, int axis) {
+      return std::clamp(int((p - lo(axis)) * perCell), 0, cells(axis) - 1); // p >= lo
+    };
+    return Eigen::Array3i(along(x, 0), along(y, 1), along(z, 2));
+  };
+  const auto index = [&](const Eigen::Array3i& c) {
+    return (std::size_t(c.z()) * std::size_t(cells.y()) + std::size_t(c.y())) *
+               std::size_t(cells.x()) +
+           std::size_t(c.x());
+  };
+  std::vector<int> start(std::size_t(cells.prod()) + 1, 0);
+  const auto forEachCell = [&](std::size_t t, const auto& visit) {
+    const std::array<float, 6>& b = box[t];
+    const Eigen::Array3i from = cellOf(b[0], b[1], b[2]), to = cellOf(b[3], b[4], b[5]);
+    for (int z = from.z(); z <= to.z(); ++z)
+      for (int y = from.y(); y <= to.y(); ++y)
+        for (int x = from.x(); x <= to.x(); ++x) visit(index({x, y, z}));
+  };
+  for (std::size_t t = 0; t < faceCount; ++t) forEachCell(t, [&](std::size_t c) { ++start[c + 1]; });
+  for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  std::vector<int> member(std::size_t(start.back()));
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (std::size_t t = 0; t < faceCount; ++t)
+    forEachCell(t, [&](std::size_t c) { member[std::size_t(next[c]++)] = int(t); });
+
+  // Cells in index order, triangles in ascending order within a cell: a fixed order, so the
+  // result does not depend on the grid's layout. A pair is tested only in the cell holding the
+  // low corner of its boxes' overlap, which both are listed in, so once.
+  for (std::size_t c = 0; c + 1 < start.size(); ++c)
+    for (int x = start[c]; x < start[c + 1]; ++x)
+      for (int y = x + 1; y < start[c + 1]; ++y) {
+        const int s = member[std::size_t(x)], t = member[std::size_t(y)];
         const auto ss = std::size_t(s), ts = std::size_t(t);
-        if ((boxLo[ss].array() > boxHi[ts].array()).any() ||
-            (boxLo[ts].array() > boxHi[ss].array()).any())
-          continue;
+        if (!overlap(ss, ts)) continue;
+        // Most overlapping pairs are neighbours, which share a corner.
         bool shares = false;
         for (int a = 0; a < 3; ++a)
-          for (int b = 0; b < 3; ++b) shares = shares || f(s, a) == f(t, b);
-        if (shares || (consider && !consider(s, t))) continue;
+          shares |= (f(s, a) == f(t, 0)) | (f(s, a) == f(t, 1)) | (f(s, a) == f(t, 2));
+        if (shares) continue;
+        if (index(cellOf(std::max(box[ss][0], box[ts][0]), std::max(box[ss][1], box[ts][1]),
+                         std::max(box[ss][2], box[ts][2]))) != c)
+          continue;
+        if (oneSide(s, t) || oneSide(t, s) || (consider && !consider(s, t))) continue;
         bool cross = false;
         for (int e = 0; e < 3 && !cross; ++e)
           cross = segmentCrossesTriangle(corner(s, e), corner(s, (e + 1) % 3), corner(t, 0),
                                          corner(t, 1), corner(t, 2)) ||
                   segmentCrossesTriangle(corner(t, e), corner(t, (e + 1) % 3), corner(s, 0),
                                          corner(s, 1), corner(s, 2));
-        if (cross && std::find(found.begin(), found.end(), std::array<int, 2>{s, t}) == found.end()) {
+        if (cross) {
           found.push_back({s, t});
           if (int(found.size()) >= maxPairs) return found;
         }
       }
-  }
   return found;
 }
 

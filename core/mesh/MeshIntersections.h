@@ -1,7 +1,7 @@
 #pragma once
 // Pairs of triangles of one mesh that intersect: an edge of one crosses the other (Moller-
-// Trumbore, strictly inside both), for triangles that share no vertex, found through a hash
-// grid of their bounding boxes; and the relaxation that removes small folds.
+// Trumbore, strictly inside both), for triangles that share no vertex, found through a grid
+// of their bounding boxes; and the relaxation that removes small folds.
 
 #include "core/mesh/MeshTopology.h"
 #include "core/mesh/TriangleMesh.h"
