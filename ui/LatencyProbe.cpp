@@ -55,6 +55,9 @@ void LatencyProbe::onFrameDrawn() {
     finalPending_ = false;
     if (const qint64 t = session_.requestTime(session_.result()->id); t >= 0)
       log_.finalFrame.push_back(double(now - t));
+    const PredictionResult& r = session_.result()->result;
+    log_.prediction.push_back(r.featureAnalysis.milliseconds + r.stage1.milliseconds +
+                              r.stage2.milliseconds);
   }
 }
 
@@ -68,7 +71,7 @@ void LatencyProbe::step() {
   burst_ = step_ % 2 == 1;
   finalsBefore_ = log_.finalFrame.size();
   firstFromRest_ = log_.firstFrame.size();
-  auto* rng = QRandomGenerator::global();
+  QRandomGenerator* rng = &random_;
   const int moves = burst_ ? burstMoves : 1;
   for (int k = 0; k < moves; ++k) {
     QTimer::singleShot(k * burstGapMs, this, [this, slider, rng, k, moves] {
@@ -104,7 +107,8 @@ void LatencyProbe::stepFinished() {
               " \"whilePredicting\": {\"moves\": %8, \"firstFrameMedianMs\": %9, \"firstFrameMaxMs\": %10, "
               "\"finalFrameMedianMs\": %11},\n"
               " \"guiTimerLatenessMedianMs\": %12, \"guiTimerLatenessMaxMs\": %13,\n"
-              " \"predictions\": {\"requested\": %14, \"started\": %15, \"completed\": %16, \"cancelled\": %17}}")
+              " \"predictions\": {\"requested\": %14, \"started\": %15, \"completed\": %16, \"cancelled\": %17, "
+              "\"computeMedianMs\": %18}}")
           .arg(steps_)
           .arg(session.model().vertexCount())
           .arg(session.count())
@@ -121,7 +125,8 @@ void LatencyProbe::stepFinished() {
           .arg(c.requested)
           .arg(c.started)
           .arg(c.completed)
-          .arg(c.cancelled);
+          .arg(c.cancelled)
+          .arg(median(log.prediction), 0, 'f', 1);
   emit done(json);
 }
 

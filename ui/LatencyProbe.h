@@ -6,10 +6,14 @@
 //   - the same for moves made while the previous prediction is still running (bursts of moves
 //     40 ms apart, as in a drag), whose first frames show how quickly a running job gives way;
 //   - how late a 10 ms timer fires on the GUI thread while predictions run (the GUI's own
-//     responsiveness: anything near a frame time means it never froze).
+//     responsiveness: anything near a frame time means it never froze);
+//   - how long the worker took for the final bodies shown (so the final frame's wait splits
+//     into prediction and the rest).
+// The moves are seeded, so that runs compare.
 
 #include <QElapsedTimer>
 #include <QObject>
+#include <QRandomGenerator>
 #include <QTimer>
 
 #include <vector>
@@ -25,6 +29,7 @@ class Viewport;
 struct LatencyLog {
   std::vector<double> firstFrame; // slider move -> first frame showing a newer body
   std::vector<double> finalFrame; // slider move -> the frame showing its final body
+  std::vector<double> prediction; // the worker's time for each final body shown (all stages)
 };
 
 class LatencyProbe : public QObject {
@@ -59,6 +64,9 @@ private:
   std::vector<double> tickLateness_;
   quint64 awaited_ = 0; // the request whose final frame ends the step
   bool burst_ = false;
+  // Seeded: every run moves the same sliders to the same values, so that runs compare (how
+  // many pinned values conflict decides how long stage 2 works).
+  QRandomGenerator random_{20261222};
 };
 
 } // namespace mensura::ui

@@ -18,6 +18,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+
 using namespace mensura;
 using namespace mensura::ui;
 
@@ -140,6 +142,11 @@ private slots:
     // At least one final frame per step (a burst's earlier moves may finish in between).
     QVERIFY(probe.log().finalFrame.size() >= std::size_t(4));
     QVERIFY(json["predictions"].toObject()["completed"].toInt() >= 4);
+    // The worker's time for the bodies shown is part of what the final frame waited for.
+    QCOMPARE(probe.log().prediction.size(), probe.log().finalFrame.size());
+    const double compute = json["predictions"].toObject()["computeMedianMs"].toDouble();
+    const std::vector<double>& finals = probe.log().finalFrame;
+    QVERIFY(compute > 0 && compute <= *std::max_element(finals.begin(), finals.end()));
   }
 };
 
