@@ -10,7 +10,7 @@
 
 #include "core/mesh/TriangleMesh.h"
 #include "render/CameraViews.h"
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 #include "render/MeasurementOverlay.h"
 #include "core/common/LengthUnit.h"
 

@@ -4,7 +4,7 @@
 add_library(mensura_render STATIC
   BodyScene.cpp
   CameraViews.cpp
-  ColorMaps.cpp
+  ColourMaps.cpp
   MeasurementOverlay.cpp
   Snapshot.cpp
   SurfaceDifference.cpp

@@ -4,7 +4,7 @@
 // needs an X display (Xvfb will do). Non-finite values are dropped before drawing (a bar of NaN
 // height or a point at infinity would poison the axis ranges).
 
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 #include "render/Snapshot.h"
 
 #include <string>

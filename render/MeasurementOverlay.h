@@ -7,7 +7,7 @@
 
 #include "core/measure/Linearisation.h"
 #include "core/mesh/TriangleMesh.h"
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 
 #include <vtkSmartPointer.h>
 

@@ -4,7 +4,7 @@
 // xvfb-run -a -s "-screen 0 1280x800x24").
 
 #include "render/BodyScene.h"
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 
 #include <vtkRenderWindow.h>
 #include <vtkSmartPointer.h>

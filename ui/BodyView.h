@@ -5,7 +5,7 @@
 // It follows the session by itself; the window only chooses what to show. Problems come back
 // as failed(title, message), never as a dialog of its own.
 
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 #include "ui/DesignSession.h"
 
 #include <QObject>

@@ -128,14 +128,14 @@ bool DesignFiles::exportBody(const QString& file, bool withColours,
   if (!tryReport(tr("Could not export the body"), [&] {
         const TriangleMesh mesh{*session_.shape(), session_.model().faces};
         ExportOptions exporting = options;
-        VertexColors colours;
+        VertexColours colours;
         if (withColours) {
           const std::vector<render::Rgb> rgb = viewport_.scene().vertexColours();
           colours.resize(Eigen::Index(rgb.size()), 3);
           for (std::size_t i = 0; i < rgb.size(); ++i)
             for (int k = 0; k < 3; ++k)
               colours(Eigen::Index(i), k) = rgb[i][std::size_t(k)];
-          exporting.colors = &colours;
+          exporting.colours = &colours;
         }
         const MeasurementSet& set = session_.model().measurementSet;
         exportMesh(file.toStdString(), mesh, {set.up, set.front}, exporting);

@@ -1,6 +1,6 @@
 #include "ui/ErrorTable.h"
 
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 #include "ui/DisplayValue.h"
 
 #include <QHeaderView>

@@ -1,6 +1,6 @@
 #include "ui/MeasurementPanel.h"
 
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 #include "ui/DisplayValue.h"
 #include "ui/Icons.h"
 #include "core/io/MeasurementTargetsFile.h"

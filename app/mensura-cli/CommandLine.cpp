@@ -24,6 +24,11 @@ CommandLine& CommandLine::flag(const std::string& name, const std::string& help)
   return *this;
 }
 
+CommandLine& CommandLine::alias(const std::string& other, const std::string& name) {
+  aliases_[other] = name;
+  return *this;
+}
+
 const CommandLine::Spec* CommandLine::find(const std::string& name) const {
   for (const Spec& s : specs_)
     if (s.name == name) return &s;
@@ -49,6 +54,7 @@ bool CommandLine::parse(int argc, char** argv) {
       inlineValue = name.substr(eq + 1);
       name = name.substr(0, eq);
     }
+    if (const auto a = aliases_.find(name); a != aliases_.end()) name = a->second;
     const Spec* spec = find(name);
     if (!spec) throw UsageError("unknown option --" + name + " (see " + command_ + " --help)");
     if (spec->isFlag) {

@@ -33,6 +33,8 @@ public:
                       const std::string& help, std::optional<std::string> defaultValue = {});
   // --name, no value.
   CommandLine& flag(const std::string& name, const std::string& help);
+  // --other is read as --name (another spelling, not listed in --help).
+  CommandLine& alias(const std::string& other, const std::string& name);
 
   // Returns false when --help or --version was given (the help text or the version is then
   // printed to stdout).
@@ -60,6 +62,7 @@ private:
   std::string command_, summary_;
   std::vector<Spec> specs_;
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::string> aliases_;
 };
 
 } // namespace mensura::cli

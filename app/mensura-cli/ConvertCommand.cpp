@@ -39,7 +39,7 @@ int runConvert(int argc, char** argv) {
 
   MeshContents contents = readMeshContents(in);
   contents.mesh.vertices *= millimetresPer(*fromUnit);
-  if (contents.colors.rows() > 0) options.colors = &contents.colors;
+  if (contents.colours.rows() > 0) options.colours = &contents.colours;
   exportMesh(out, contents.mesh, axes, options);
   if (!cl.given("quiet")) {
     const ExportSpace space = resolveExportSpace(out, *meshFormatOf(out), options);

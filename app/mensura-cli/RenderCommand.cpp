@@ -11,7 +11,7 @@
 #include "core/io/TrainingSetFile.h"
 #include "core/measure/Measurer.h"
 #include "render/BodyScene.h"
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 #include "render/Snapshot.h"
 #include "render/SurfaceDifference.h"
 
@@ -58,8 +58,9 @@ int runRender(int argc, char** argv) {
       .option("front", "AXIS",
               "the direction the body faces (default: z for up y, -y for up z, "
               "y for up x)")
-      .option("colors", "MAP", "none, or reference: signed distance to --reference", "none")
-      .option("reference", "FILE", "a mesh of the same topology, for --colors reference")
+      .option("colours", "MAP", "none, or reference: signed distance to --reference", "none")
+      .alias("colors", "colours")
+      .option("reference", "FILE", "a mesh of the same topology, for --colours reference")
       .option("range", "MM", "half range of the colour map in mm (default: from the data)")
       .option("unit", "UNIT", "unit of the colour map's scalar bar: mm, cm or in", "mm");
   if (!cl.parse(argc, argv)) return 0;
@@ -112,11 +113,11 @@ int runRender(int argc, char** argv) {
   if (std::abs(up.dot(front)) > 1e-9) throw UsageError("--up and --front must be different axes");
   const auto unit = tapeUnitFromString(cl.text("unit"));
   if (!unit) throw UsageError("--unit must be mm, cm or in, not '" + cl.text("unit") + "'");
-  const std::string colours = cl.text("colors");
+  const std::string colours = cl.text("colours");
   if (colours != "none" && colours != "reference")
-    throw UsageError("--colors must be none or reference, not '" + colours + "'");
+    throw UsageError("--colours must be none or reference, not '" + colours + "'");
   if (colours == "reference" && !cl.given("reference"))
-    throw UsageError("--colors reference needs --reference FILE");
+    throw UsageError("--colours reference needs --reference FILE");
   if (cl.given("range") && !(cl.number("range") > 0)) throw UsageError("--range must be positive");
 
   std::vector<TriangleMesh> meshes;

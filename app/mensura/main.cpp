@@ -35,8 +35,10 @@ int main(int argc, char** argv) {
       "window-screenshot", "Once the prediction is final, save the whole window as PNG.", "PNG");
   const QCommandLineOption quit("quit",
                                 "Exit after the screenshots (exit code 0, or 1 after an error).");
+  // --colors: the American spelling, accepted too.
   const QCommandLineOption colours(
-      "colors", "Colour map: none, mean, reference or displacement (default: none).", "MAP");
+      {"colours", "colors"}, "Colour map: none, mean, reference or displacement (default: none).",
+      "MAP");
   const QCommandLineOption overlays("overlays", "Measurement overlays: on or off (default: on).",
                                     "on|off");
   const QCommandLineOption view("view", "Camera: front, side, back or top (default: front).",
@@ -90,7 +92,7 @@ int main(int argc, char** argv) {
   options.noCache = parser.isSet(noCache);
   if (parser.isSet(colours)) {
     options.colourMap = ui::colourMapFromString(parser.value(colours));
-    if (!options.colourMap) return fail("--colors must be none, mean, reference or displacement");
+    if (!options.colourMap) return fail("--colours must be none, mean, reference or displacement");
   }
   if (const QStringList files = parser.positionalArguments(); !files.isEmpty()) {
     if (files.size() > 1) return fail("give one FILE (a design, model, set folder or mesh)");
@@ -148,7 +150,7 @@ int main(int argc, char** argv) {
     if (!ok || options.latencyRuns < 1) return fail("--measure-latency needs a positive count");
   }
   if (options.colourMap == ui::ColourMap::DistanceToReference && options.referenceMesh.isEmpty())
-    return fail("--colors reference needs --reference FILE");
+    return fail("--colours reference needs --reference FILE");
 
   ui::setDefaultSurfaceFormat();
   QApplication app(argc, argv);

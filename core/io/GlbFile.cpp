@@ -78,11 +78,11 @@ std::string encodeGlb(const TriangleMesh& mesh, const MeshWriteOptions& options)
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   primitive.attributes["POSITION"] = appendVec3(model, floatRows(mesh.vertices), true);
   if (options.normals) primitive.attributes["NORMAL"] = appendVec3(model, floatRows(*options.normals), false);
-  if (options.colors) {
-    std::vector<float> linear(static_cast<std::size_t>(options.colors->size()));
-    for (Eigen::Index i = 0; i < options.colors->rows(); ++i)
+  if (options.colours) {
+    std::vector<float> linear(static_cast<std::size_t>(options.colours->size()));
+    for (Eigen::Index i = 0; i < options.colours->rows(); ++i)
       for (int k = 0; k < 3; ++k)
-        linear[static_cast<std::size_t>(3 * i + k)] = linearFromSrgb((*options.colors)(i, k));
+        linear[static_cast<std::size_t>(3 * i + k)] = linearFromSrgb((*options.colours)(i, k));
     primitive.attributes["COLOR_0"] = appendVec3(model, linear, false);
   }
   std::vector<std::uint32_t> indices(static_cast<std::size_t>(mesh.faces.size()));
@@ -101,7 +101,7 @@ std::string encodeGlb(const TriangleMesh& mesh, const MeshWriteOptions& options)
   // Vertex colours multiply the base colour: white then, a light neutral grey without them.
   tinygltf::Material material;
   material.name = "body";
-  const double base = options.colors ? 1.0 : 0.8;
+  const double base = options.colours ? 1.0 : 0.8;
   material.pbrMetallicRoughness.baseColorFactor = {base, base, base, 1.0};
   material.pbrMetallicRoughness.metallicFactor = 0.0;
   material.pbrMetallicRoughness.roughnessFactor = 0.8;

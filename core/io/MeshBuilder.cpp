@@ -112,7 +112,7 @@ void MeshBuilder::addPolygon(const int* corners, std::size_t count, long place, 
   }
 }
 
-MeshContents MeshBuilder::finish(VertexColors colors) {
+MeshContents MeshBuilder::finish(VertexColours colours) {
   if (vertexCount_ == 0) fail("no vertices: not a mesh");
   if (triangleCount_ == 0) fail("no faces: a point cloud, not a surface mesh");
   const int n = static_cast<int>(vertexCount_);
@@ -179,10 +179,10 @@ MeshContents MeshBuilder::finish(VertexColors colors) {
     report.warnings.push_back(std::to_string(validation.unusedVertices) +
                               " vertex(es) not used by any face");
 
-  if (colors.rows() != 0 && colors.rows() != n)
-    fail("colours given for " + std::to_string(colors.rows()) + " of " + std::to_string(n) +
+  if (colours.rows() != 0 && colours.rows() != n)
+    fail("colours given for " + std::to_string(colours.rows()) + " of " + std::to_string(n) +
          " vertices");
-  contents.colors = std::move(colors);
+  contents.colours = std::move(colours);
   contents.sourcePolygon = std::move(sourcePolygon_);
   contents.triangleGroups = std::move(triangleGroups_);
   return contents;

@@ -62,8 +62,8 @@ public:
   // Throws InputError(source, reason, line) where line is set only for text places.
   [[noreturn]] void fail(const std::string& reason, std::optional<long> place = {}) const;
 
-  // Validates and hands over the mesh. colors: in, empty or one row per vertex.
-  MeshContents finish(VertexColors colors = {});
+  // Validates and hands over the mesh. colours: in, empty or one row per vertex.
+  MeshContents finish(VertexColours colours = {});
 
 private:
   [[noreturn]] void nonFiniteVertex(long place) const;

@@ -15,7 +15,7 @@
 namespace mensura {
 
 // 8-bit RGB per vertex, one row per vertex.
-using VertexColors = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using VertexColours = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 struct MeshReadOptions {
   Limits limits = defaultLimits; // counts and bytes past which a file is refused before allocating
@@ -38,7 +38,7 @@ struct MeshReadReport {
 
 struct MeshContents {
   TriangleMesh mesh;
-  VertexColors colors;            // empty, or one row per vertex
+  VertexColours colours;            // empty, or one row per vertex
   std::vector<int> sourcePolygon; // per triangle: the 0-based face of the file it was split from
   // OBJ only (empty for other formats): per triangle an index into groupNames, the `g` statement
   // it was read under. Faces before any `g` belong to "default", as the OBJ specification says.
@@ -51,7 +51,7 @@ struct MeshWriteOptions {
   bool binary = true;                   // PLY only: binary (default) or ASCII; OBJ is text
   bool bigEndian = false;               // binary PLY only
   bool singlePrecision = false;         // PLY only: float instead of double coordinates
-  const VertexColors* colors = nullptr; // optional, one row per vertex
+  const VertexColours* colours = nullptr; // optional, one row per vertex
   // Optional, one unit row per vertex: OBJ `vn` lines (faces then read `f a//a b//b c//c`),
   // PLY nx, ny, nz properties of the coordinates' type. STL stores facet normals of its own.
   const Vertices* normals = nullptr;

@@ -106,7 +106,7 @@ void exportMesh(const std::filesystem::path& path, const TriangleMesh& mesh, con
   const ExportSpace space = resolveExportSpace(path, *format, options);
   const TriangleMesh out = toExportSpace(mesh, axes, space.unit, space.up);
   MeshWriteOptions write;
-  write.colors = options.colors;
+  write.colours = options.colours;
   write.unit = symbol(space.unit);
   write.up = upAxisName(axes, space.up);
   Vertices normals;

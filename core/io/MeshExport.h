@@ -40,7 +40,7 @@ struct ExportOptions {
   std::optional<LengthUnit> unit; // unset: millimetres (metres for glTF)
   std::optional<ExportUp> up;     // unset: as the set has it (+Y up for glTF)
   bool normals = true;            // OBJ vn, PLY nx ny nz, glTF NORMAL (STL always has its own)
-  const VertexColors* colors = nullptr; // optional, one row per vertex (OBJ, PLY, glTF)
+  const VertexColours* colours = nullptr; // optional, one row per vertex (OBJ, PLY, glTF)
 };
 
 // The rotation that takes `axes` to the convention `up` (identity for AsIs).

@@ -47,8 +47,8 @@ void checkWritable(const TriangleMesh& mesh, const MeshWriteOptions& options,
   if (mesh.faceCount() > 0 &&
       (mesh.faces.minCoeff() < 0 || mesh.faces.maxCoeff() >= mesh.vertexCount()))
     throw InputError(target, "cannot write a mesh whose faces refer to missing vertices");
-  if (options.colors && options.colors->rows() != mesh.vertices.rows())
-    throw InputError(target, "cannot write " + std::to_string(options.colors->rows()) +
+  if (options.colours && options.colours->rows() != mesh.vertices.rows())
+    throw InputError(target, "cannot write " + std::to_string(options.colours->rows()) +
                                  " colours for " + std::to_string(mesh.vertexCount()) +
                                  " vertices");
   if (options.normals &&

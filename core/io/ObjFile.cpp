@@ -81,12 +81,12 @@ public:
         builder_.fail("unknown statement " + text::quoted(keyword), line_);
     }
 
-    MeshContents contents = builder_.finish(colors());
+    MeshContents contents = builder_.finish(colours());
     contents.groupNames = std::move(groupNames_);
     if (ignoredElements_ > 0)
       contents.report.warnings.push_back("ignored " + std::to_string(ignoredElements_) +
                                          " line and point element(s)");
-    if (!colorWarning_.empty()) contents.report.warnings.push_back(colorWarning_);
+    if (!colourWarning_.empty()) contents.report.warnings.push_back(colourWarning_);
     return contents;
   }
 
@@ -116,8 +116,8 @@ private:
     if (extras == 2)
       builder_.fail("vertex has 5 numbers; expected x y z [w] or x y z r g b", line_);
     if (extras >= 3) {
-      colors_.insert(colors_.end(), {extra[0], extra[1], extra[2]});
-      ++coloredVertices_;
+      colours_.insert(colours_.end(), {extra[0], extra[1], extra[2]});
+      ++colouredVertices_;
     }
   }
 
@@ -172,20 +172,20 @@ private:
     currentGroup_ = it->second;
   }
 
-  VertexColors colors() {
-    if (coloredVertices_ == 0) return {};
-    if (coloredVertices_ != builder_.vertexCount()) {
-      colorWarning_ = "ignored vertex colours: only " + std::to_string(coloredVertices_) + " of " +
+  VertexColours colours() {
+    if (colouredVertices_ == 0) return {};
+    if (colouredVertices_ != builder_.vertexCount()) {
+      colourWarning_ = "ignored vertex colours: only " + std::to_string(colouredVertices_) + " of " +
                       std::to_string(builder_.vertexCount()) + " vertices have one";
       return {};
     }
     // Channels are 0..1 by convention; some exporters write 0..255.
-    const double largest = *std::max_element(colors_.begin(), colors_.end());
+    const double largest = *std::max_element(colours_.begin(), colours_.end());
     const double scale = largest > 1.0 ? 1.0 : 255.0;
-    if (largest > 1.0) colorWarning_ = "vertex colours read as 0..255, not 0..1";
-    VertexColors result(static_cast<Eigen::Index>(coloredVertices_), 3);
-    for (std::size_t i = 0; i < colors_.size(); ++i) {
-      const double value = std::isfinite(colors_[i]) ? colors_[i] * scale : 0.0;
+    if (largest > 1.0) colourWarning_ = "vertex colours read as 0..255, not 0..1";
+    VertexColours result(static_cast<Eigen::Index>(colouredVertices_), 3);
+    for (std::size_t i = 0; i < colours_.size(); ++i) {
+      const double value = std::isfinite(colours_[i]) ? colours_[i] * scale : 0.0;
       result.data()[i] = static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0, 255.0)));
     }
     return result;
@@ -195,9 +195,9 @@ private:
   MeshBuilder builder_;
   long line_ = 0;
   std::vector<int> corners_;
-  std::vector<double> colors_;
-  std::size_t coloredVertices_ = 0;
-  std::string colorWarning_;
+  std::vector<double> colours_;
+  std::size_t colouredVertices_ = 0;
+  std::string colourWarning_;
   long ignoredElements_ = 0;
   int currentGroup_ = -1;
   std::vector<std::string> groupNames_;
@@ -218,7 +218,7 @@ MeshContents readObj(std::string_view text, const std::string& source,
 }
 
 std::string encodeObj(const TriangleMesh& mesh, const MeshWriteOptions& options) {
-  const VertexColors* colors = options.colors;
+  const VertexColours* colours = options.colours;
   const Vertices* normals = options.normals;
   std::string body = "# written by Mensura " MENSURA_VERSION "\n# " +
                      std::to_string(mesh.vertexCount()) + " vertices, " +
@@ -227,7 +227,7 @@ std::string encodeObj(const TriangleMesh& mesh, const MeshWriteOptions& options)
     body += "# " + comment + "\n";
   body.reserve(body.size() +
                static_cast<std::size_t>(mesh.vertexCount()) *
-                   (64 + (colors ? 32 : 0) + (normals ? 64 : 0)) +
+                   (64 + (colours ? 32 : 0) + (normals ? 64 : 0)) +
                static_cast<std::size_t>(mesh.faceCount()) * (normals ? 48 : 24));
   const auto appendRow = [&body](const char* keyword, const Vertices& rows, Eigen::Index v) {
     body += keyword;
@@ -238,10 +238,10 @@ std::string encodeObj(const TriangleMesh& mesh, const MeshWriteOptions& options)
   };
   for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
     appendRow("v", mesh.vertices, v);
-    if (colors)
+    if (colours)
       for (int k = 0; k < 3; ++k) {
         body += ' ';
-        appendNumber(body, static_cast<double>((*colors)(v, k)) / 255.0);
+        appendNumber(body, static_cast<double>((*colours)(v, k)) / 255.0);
       }
     body += '\n';
   }

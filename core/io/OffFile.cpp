@@ -49,13 +49,13 @@ public:
                     countLine);
     builder_.reserve(static_cast<std::size_t>(vertexCount), static_cast<std::size_t>(faceCount));
 
-    std::vector<double> colors;
-    if (hasColor_) colors.reserve(3 * static_cast<std::size_t>(vertexCount));
+    std::vector<double> colours;
+    if (hasColour_) colours.reserve(3 * static_cast<std::size_t>(vertexCount));
     for (std::int64_t v = 0; v < vertexCount; ++v) {
       std::string_view line = nextContentLine("vertex " + std::to_string(v));
       double values[10];
       int found = 0;
-      const int wanted = 3 + (hasNormal_ ? 3 : 0) + (hasColor_ ? 3 : 0);
+      const int wanted = 3 + (hasNormal_ ? 3 : 0) + (hasColour_ ? 3 : 0);
       for (std::string_view token = text::nextToken(line); !token.empty() && found < 10;
            token = text::nextToken(line)) {
         if (!text::parseNumber(token, values[found]))
@@ -67,9 +67,9 @@ public:
                           std::to_string(wanted),
                       line_);
       builder_.addVertex(values[0], values[1], values[2], line_);
-      if (hasColor_) {
+      if (hasColour_) {
         const int c = hasNormal_ ? 6 : 3;
-        colors.insert(colors.end(), {values[c], values[c + 1], values[c + 2]});
+        colours.insert(colours.end(), {values[c], values[c + 1], values[c + 2]});
       }
     }
 
@@ -98,7 +98,7 @@ public:
       }
       builder_.addPolygon(corners.data(), corners.size(), line_); // trailing face colour ignored
     }
-    return builder_.finish(toColors(colors));
+    return builder_.finish(toColours(colours));
   }
 
 private:
@@ -118,7 +118,7 @@ private:
     std::string_view k = keyword;
     if (k.starts_with("ST")) k.remove_prefix(2); // texture coordinates, ignored
     if (k.starts_with("C")) {
-      hasColor_ = true;
+      hasColour_ = true;
       k.remove_prefix(1);
     }
     if (k.starts_with("N")) {
@@ -153,13 +153,13 @@ private:
     return value;
   }
 
-  VertexColors toColors(const std::vector<double>& colors) const {
-    if (colors.empty()) return {};
-    const double largest = *std::max_element(colors.begin(), colors.end());
+  VertexColours toColours(const std::vector<double>& colours) const {
+    if (colours.empty()) return {};
+    const double largest = *std::max_element(colours.begin(), colours.end());
     const double scale = largest > 1.0 ? 1.0 : 255.0; // 0..255 integers or 0..1 floats
-    VertexColors result(static_cast<Eigen::Index>(colors.size() / 3), 3);
-    for (std::size_t i = 0; i < colors.size(); ++i) {
-      const double value = std::isfinite(colors[i]) ? colors[i] * scale : 0.0;
+    VertexColours result(static_cast<Eigen::Index>(colours.size() / 3), 3);
+    for (std::size_t i = 0; i < colours.size(); ++i) {
+      const double value = std::isfinite(colours[i]) ? colours[i] * scale : 0.0;
       result.data()[i] = static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0, 255.0)));
     }
     return result;
@@ -169,7 +169,7 @@ private:
   text::LineScanner lines_;
   MeshBuilder builder_;
   long line_ = 1;
-  bool hasColor_ = false;
+  bool hasColour_ = false;
   bool hasNormal_ = false;
 };
 

@@ -203,7 +203,7 @@ Header parseHeader(std::string_view bytes, const HeaderErrors& builder) {
 struct Layout {
   const Element* vertex = nullptr;
   int x = -1, y = -1, z = -1;
-  std::array<int, 3> color{-1, -1, -1};
+  std::array<int, 3> colour{-1, -1, -1};
   const Element* face = nullptr;
   int indices = -1;
 };
@@ -232,7 +232,7 @@ Layout findLayout(const Header& header, const HeaderErrors& builder) {
         const bool complete = std::all_of(channels.begin(), channels.end(), [&](int p) {
           return p >= 0 && !element.properties[static_cast<std::size_t>(p)].isList;
         });
-        if (complete && layout.color[0] < 0) layout.color = channels;
+        if (complete && layout.colour[0] < 0) layout.colour = channels;
       }
     } else if (element.name == "face") {
       layout.face = &element;
@@ -250,7 +250,7 @@ Layout findLayout(const Header& header, const HeaderErrors& builder) {
   return layout;
 }
 
-std::uint8_t colorChannel(double value, Type type) {
+std::uint8_t colourChannel(double value, Type type) {
   if (!std::isfinite(value)) return 0;
   const double scaled = isInteger(type) ? value : value * 255.0;
   return static_cast<std::uint8_t>(std::lround(std::clamp(scaled, 0.0, 255.0)));
@@ -357,10 +357,10 @@ void skipElementBinary(BinaryReader& in, const Element& element, const MeshBuild
 }
 
 void readVerticesBinary(BinaryReader& in, const Layout& layout, MeshBuilder& builder,
-                        VertexColors& colors) {
+                        VertexColours& colours) {
   const Element& element = *layout.vertex;
-  const bool hasColor = layout.color[0] >= 0;
-  if (hasColor) colors.resize(static_cast<Eigen::Index>(element.count), 3);
+  const bool hasColour = layout.colour[0] >= 0;
+  if (hasColour) colours.resize(static_cast<Eigen::Index>(element.count), 3);
   if (!element.fixedSize()) {
     // Rare: a list among the vertex properties, so each record is parsed in turn.
     std::vector<double> values(element.properties.size());
@@ -377,11 +377,11 @@ void readVerticesBinary(BinaryReader& in, const Layout& layout, MeshBuilder& bui
       }
       const auto at = [&](int p) { return values[static_cast<std::size_t>(p)]; };
       builder.addVertex(at(layout.x), at(layout.y), at(layout.z), static_cast<long>(i));
-      if (hasColor)
+      if (hasColour)
         for (int c = 0; c < 3; ++c) {
-          const int p = layout.color[static_cast<std::size_t>(c)];
-          colors(static_cast<Eigen::Index>(i), c) =
-              colorChannel(at(p), element.properties[static_cast<std::size_t>(p)].type);
+          const int p = layout.colour[static_cast<std::size_t>(c)];
+          colours(static_cast<Eigen::Index>(i), c) =
+              colourChannel(at(p), element.properties[static_cast<std::size_t>(p)].type);
         }
     }
     return;
@@ -406,11 +406,11 @@ void readVerticesBinary(BinaryReader& in, const Layout& layout, MeshBuilder& bui
     const char* r = in.take(record);
     builder.addVertex(loadNumber(r + ox, tx, swap), loadNumber(r + oy, ty, swap),
                       loadNumber(r + oz, tz, swap), static_cast<long>(i));
-    if (hasColor)
+    if (hasColour)
       for (int c = 0; c < 3; ++c) {
-        const int p = layout.color[static_cast<std::size_t>(c)];
-        colors(static_cast<Eigen::Index>(i), c) =
-            colorChannel(loadNumber(r + offsetOf(p), typeOf(p), swap), typeOf(p));
+        const int p = layout.colour[static_cast<std::size_t>(c)];
+        colours(static_cast<Eigen::Index>(i), c) =
+            colourChannel(loadNumber(r + offsetOf(p), typeOf(p), swap), typeOf(p));
       }
   }
 }
@@ -536,11 +536,11 @@ private:
 };
 
 void readElementAscii(AsciiReader& in, const Element& element, const Layout& layout,
-                      MeshBuilder& builder, VertexColors& colors) {
+                      MeshBuilder& builder, VertexColours& colours) {
   const bool isVertex = &element == layout.vertex;
   const bool isFace = &element == layout.face;
   if (element.properties.empty()) return; // nothing to read, however many instances
-  if (isVertex && layout.color[0] >= 0) colors.resize(static_cast<Eigen::Index>(element.count), 3);
+  if (isVertex && layout.colour[0] >= 0) colours.resize(static_cast<Eigen::Index>(element.count), 3);
   std::vector<double> values(element.properties.size());
   std::vector<int> corners;
   for (std::uint64_t i = 0; i < element.count; ++i) {
@@ -575,11 +575,11 @@ void readElementAscii(AsciiReader& in, const Element& element, const Layout& lay
     if (isVertex) {
       const auto at = [&](int p) { return values[static_cast<std::size_t>(p)]; };
       builder.addVertex(at(layout.x), at(layout.y), at(layout.z), in.line());
-      if (layout.color[0] >= 0)
+      if (layout.colour[0] >= 0)
         for (int c = 0; c < 3; ++c) {
-          const int p = layout.color[static_cast<std::size_t>(c)];
-          colors(static_cast<Eigen::Index>(i), c) =
-              colorChannel(at(p), element.properties[static_cast<std::size_t>(p)].type);
+          const int p = layout.colour[static_cast<std::size_t>(c)];
+          colours(static_cast<Eigen::Index>(i), c) =
+              colourChannel(at(p), element.properties[static_cast<std::size_t>(p)].type);
         }
     } else if (isFace) {
       builder.addPolygon(corners.data(), corners.size(), faceLine);
@@ -805,12 +805,12 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
   builder.reserve(static_cast<std::size_t>(layout.vertex->count),
                   static_cast<std::size_t>(layout.face->count));
 
-  VertexColors colors;
+  VertexColours colours;
   if (ascii) {
     AsciiReader in(data, header.dataLine, builder);
     try {
       for (const Element& element : header.elements)
-        readElementAscii(in, element, layout, builder, colors);
+        readElementAscii(in, element, layout, builder, colours);
     } catch (const InputError&) {
       if (const auto cause = asciiMismatch(header, layout, data))
         headerErrors.fail(*cause, layout.vertex->line);
@@ -823,13 +823,13 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
                             counts(layout) + ") are lower than the data's",
                         in.line());
     }
-    return builder.finish(std::move(colors));
+    return builder.finish(std::move(colours));
   }
   BinaryReader in(data, swap, builder);
   try {
     for (const Element& element : header.elements) {
       if (&element == layout.vertex)
-        readVerticesBinary(in, layout, builder, colors);
+        readVerticesBinary(in, layout, builder, colours);
       else if (&element == layout.face)
         readFacesBinary(in, layout, builder);
       else
@@ -846,7 +846,7 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
     headerErrors.fail(std::to_string(trailing) + " bytes follow the last element: the header's "
                       "counts (" + counts(layout) + ") are lower than the data's");
   }
-  MeshContents contents = builder.finish(std::move(colors));
+  MeshContents contents = builder.finish(std::move(colours));
   if (trailing > 0)
     contents.report.warnings.push_back("ignored " + std::to_string(trailing) +
                                        " bytes after the last element");
@@ -854,7 +854,7 @@ MeshContents readPly(std::string_view bytes, const std::string& source,
 }
 
 std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options) {
-  const VertexColors* colors = options.colors;
+  const VertexColours* colours = options.colours;
   const Vertices* normals = options.normals;
   const bool single = options.singlePrecision;
   const char* scalar = single ? "float" : "double";
@@ -871,7 +871,7 @@ std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options)
   if (normals)
     for (const char* axis : {"nx", "ny", "nz"})
       header += std::string("property ") + scalar + " " + axis + "\n";
-  if (colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (colours) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   header += "element face " + std::to_string(mesh.faceCount()) + "\n";
   header += "property list uchar int vertex_indices\nend_header\n";
 
@@ -880,7 +880,7 @@ std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options)
   std::string body = std::move(header);
   if (options.binary) {
     const bool swap = options.bigEndian != (std::endian::native == std::endian::big);
-    const std::size_t vertexBytes = (normals ? 6 : 3) * (single ? 4 : 8) + (colors ? 3 : 0);
+    const std::size_t vertexBytes = (normals ? 6 : 3) * (single ? 4 : 8) + (colours ? 3 : 0);
     std::size_t at = body.size();
     body.resize(at + n * vertexBytes + f * 13);
     const auto storeRow = [&](const Vertices& rows, std::size_t v) {
@@ -895,9 +895,9 @@ std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options)
     for (std::size_t v = 0; v < n; ++v) {
       storeRow(mesh.vertices, v);
       if (normals) storeRow(*normals, v);
-      if (colors)
+      if (colours)
         for (int k = 0; k < 3; ++k)
-          store(body, at, (*colors)(static_cast<Eigen::Index>(v), k), false);
+          store(body, at, (*colours)(static_cast<Eigen::Index>(v), k), false);
     }
     for (std::size_t t = 0; t < f; ++t) {
       store(body, at, std::uint8_t{3}, false);
@@ -916,10 +916,10 @@ std::string encodePly(const TriangleMesh& mesh, const MeshWriteOptions& options)
           body += ' ';
           appendNumber(body, (*normals)(static_cast<Eigen::Index>(v), k), single);
         }
-      if (colors)
+      if (colours)
         for (int k = 0; k < 3; ++k) {
           body += ' ';
-          appendInteger(body, (*colors)(static_cast<Eigen::Index>(v), k));
+          appendInteger(body, (*colours)(static_cast<Eigen::Index>(v), k));
         }
       body += '\n';
     }

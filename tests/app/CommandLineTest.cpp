@@ -1,6 +1,7 @@
 // The options every subcommand shares through CommandLine, run on the real mensura-cli: each
 // subcommand answers --version as the top level does and lists --version and --help; an
-// unknown option is a usage error (exit 2) naming the subcommand's --help.
+// unknown option is a usage error (exit 2) naming the subcommand's --help; an alias is read as
+// its option.
 #include "tests/app/CliRun.h"
 
 #include <QRegularExpression>
@@ -43,6 +44,19 @@ private slots:
     QCOMPARE(run.exitCode, 2);
     QVERIFY2(run.err.contains("unknown option --colour (see mensura-cli convert --help)"),
              qPrintable(run.err));
+  }
+
+  // One spelling, "colour", in options as in the rest; the American one is read as it, and
+  // not listed.
+  void anAliasIsReadAsItsOption() {
+    const Run help = mensura::test::runCli({"render", "--help"});
+    QVERIFY(help.out.contains("  --colours MAP") && !help.out.contains("--colors"));
+    for (const char* spelling : {"--colours", "--colors"}) {
+      const Run run = mensura::test::runCli({"render", "--mesh", "absent.obj", spelling, "paint"});
+      QCOMPARE(run.exitCode, 2);
+      QVERIFY2(run.err.contains("--colours must be none or reference, not 'paint'"),
+               qPrintable(run.err));
+    }
   }
 };
 

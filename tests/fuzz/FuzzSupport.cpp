@@ -15,7 +15,7 @@ namespace {
 
 void checkRoundTrip(const MeshContents& contents, MeshFormat format, const char* name) {
   MeshWriteOptions options;
-  if (contents.colors.rows() > 0) options.colors = &contents.colors;
+  if (contents.colours.rows() > 0) options.colours = &contents.colours;
   const std::string bytes = encodeMesh(contents.mesh, format, options);
   MeshContents again;
   try {
@@ -28,7 +28,7 @@ void checkRoundTrip(const MeshContents& contents, MeshFormat format, const char*
           std::string("vertices change in a round trip through ") + name);
   require(again.mesh.faces == contents.mesh.faces,
           std::string("faces change in a round trip through ") + name);
-  require(again.colors == contents.colors,
+  require(again.colours == contents.colours,
           std::string("colours change in a round trip through ") + name);
 }
 
@@ -46,7 +46,7 @@ void checkMeshContents(const MeshContents& contents, MeshFormat format) {
     require(mesh.faces(t, 0) != mesh.faces(t, 1) && mesh.faces(t, 1) != mesh.faces(t, 2) &&
                 mesh.faces(t, 0) != mesh.faces(t, 2),
             "a triangle with a repeated corner was accepted");
-  require(contents.colors.rows() == 0 || contents.colors.rows() == n,
+  require(contents.colours.rows() == 0 || contents.colours.rows() == n,
           "colours for some vertices only");
   require(contents.sourcePolygon.size() == static_cast<std::size_t>(f),
           "sourcePolygon is not one entry per triangle");

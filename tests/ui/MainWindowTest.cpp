@@ -227,8 +227,8 @@ private slots:
     const QString coloured = dir_.filePath("coloured.ply");
     QVERIFY(window_->files().exportBody(coloured, true));
     const MeshContents contents = readMeshContents(coloured.toStdString());
-    QCOMPARE(int(contents.colors.rows()), session().model().vertexCount());
-    QVERIFY(contents.colors.cast<int>().colwise().maxCoeff().maxCoeff() > 0);
+    QCOMPARE(int(contents.colours.rows()), session().model().vertexCount());
+    QVERIFY(contents.colours.cast<int>().colwise().maxCoeff().maxCoeff() > 0);
   }
 
   void reportsAreWritten() {

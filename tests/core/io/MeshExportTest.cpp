@@ -192,11 +192,11 @@ private slots:
   void glbFollowsTheSpecAndReadsBack() {
     const TriangleMesh body = sampleBody();
     const BodyAxes zUp{Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitY()};
-    VertexColors colours(body.vertexCount(), 3);
+    VertexColours colours(body.vertexCount(), 3);
     for (int i = 0; i < body.vertexCount(); ++i)
       colours.row(i) << std::uint8_t(i % 256), 255, 0;
     ExportOptions options;
-    options.colors = &colours;
+    options.colours = &colours;
     const fs::path path = temp("body.glb");
     exportMesh(path, body, zUp, options); // no unit given: glTF's metres and +Y
     const std::string bytes = readFileBytes(path, 1 << 26);

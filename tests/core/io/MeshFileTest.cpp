@@ -145,9 +145,9 @@ private slots:
     mesh = test::unitCube();
     mesh.faces(3, 1) = 8;
     expectInputError([&] { writeMesh(path, mesh); }, "keep.obj", "missing vertices", -1);
-    const VertexColors tooFew(3, 3);
+    const VertexColours tooFew(3, 3);
     MeshWriteOptions options;
-    options.colors = &tooFew;
+    options.colours = &tooFew;
     expectInputError([&] { writeMesh(path, test::unitCube(), options); }, "keep.obj",
                      "3 colours for 8 vertices", -1);
     const Vertices nanNormals = Vertices::Constant(8, 3, std::numeric_limits<double>::quiet_NaN());
@@ -167,7 +167,7 @@ private slots:
     QTest::addColumn<QString>("file");
     for (const char* file :
          {"cube-quads.obj", "cube-ascii.ply", "cube-binary-le.ply", "cube-binary-be.ply",
-          "cube.off", "colored-triangle.off", "cube-ascii.stl", "cube-binary.stl"})
+          "cube.off", "coloured-triangle.off", "cube-ascii.stl", "cube-binary.stl"})
       QTest::newRow(file) << file;
   }
   void corruptedFilesGiveOnlyInputErrors() {

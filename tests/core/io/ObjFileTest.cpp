@@ -46,7 +46,7 @@ private slots:
     QCOMPARE(c.report.boundaryEdges, 0L);
     QCOMPARE(c.report.inconsistentEdges, 0L);
     QVERIFY(c.report.warnings.empty());
-    QCOMPARE(c.colors.rows(), Eigen::Index{0});
+    QCOMPARE(c.colours.rows(), Eigen::Index{0});
   }
 
   void crlfEqualsLf() {
@@ -69,10 +69,10 @@ private slots:
   }
 
   void readsVertexColours() {
-    const MeshContents c = readObjFile("colored-triangle.obj");
-    VertexColors expected(3, 3);
+    const MeshContents c = readObjFile("coloured-triangle.obj");
+    VertexColours expected(3, 3);
     expected << 255, 0, 0, 0, 255, 0, 0, 0, 255;
-    QCOMPARE(c.colors, expected);
+    QCOMPARE(c.colours, expected);
   }
 
   void extractsOneGroup() {
@@ -93,17 +93,17 @@ private slots:
     mesh.vertices *= std::acos(-1.0); // digits that need the shortest exact form
     mesh.vertices(3, 1) = -1e-300;
     mesh.vertices(5, 2) = 123456789.123456789;
-    VertexColors colors(8, 3);
+    VertexColours colours(8, 3);
     for (int v = 0; v < 8; ++v)
-      colors.row(v) << v * 36, 255 - v, (v * 101) % 256;
+      colours.row(v) << v * 36, 255 - v, (v * 101) % 256;
     std::ostringstream out;
     MeshWriteOptions options;
-    options.colors = &colors;
+    options.colours = &colours;
     writeObj(out, mesh, options);
     const MeshContents back = readObj(out.str(), "cube.obj");
     QCOMPARE(back.mesh.vertices, mesh.vertices);
     QCOMPARE(back.mesh.faces, mesh.faces);
-    QCOMPARE(back.colors, colors);
+    QCOMPARE(back.colours, colours);
     QVERIFY(back.report.warnings.empty());
   }
 

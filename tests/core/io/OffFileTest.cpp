@@ -36,11 +36,11 @@ private slots:
   }
 
   void readsCoffColoursAndCountsOnTheKeywordLine() {
-    const MeshContents c = readOffFile("colored-triangle.off");
+    const MeshContents c = readOffFile("coloured-triangle.off");
     QCOMPARE(c.mesh.faceCount(), 1);
-    VertexColors expected(3, 3);
+    VertexColours expected(3, 3);
     expected << 255, 0, 0, 0, 255, 0, 0, 0, 255;
-    QCOMPARE(c.colors, expected);
+    QCOMPARE(c.colours, expected);
   }
 
   void readsNormalsAndComments() {

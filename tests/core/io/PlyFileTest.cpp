@@ -45,11 +45,11 @@ TriangleMesh wavySheet(int n) {
   return mesh;
 }
 
-VertexColors rainbow(int n) {
-  VertexColors colors(n, 3);
+VertexColours rainbow(int n) {
+  VertexColours colours(n, 3);
   for (int v = 0; v < n; ++v)
-    colors.row(v) << v % 256, (v * 7) % 256, 255 - v % 256;
-  return colors;
+    colours.row(v) << v % 256, (v * 7) % 256, 255 - v % 256;
+  return colours;
 }
 
 } // namespace
@@ -75,11 +75,11 @@ private slots:
     QCOMPARE(c.report.boundaryEdges, 0L);
     QCOMPARE(c.report.inconsistentEdges, 0L);
     QVERIFY(c.triangleGroups.empty());
-    QCOMPARE(c.colors.rows(), Eigen::Index{8});
-    QCOMPARE(int(c.colors(0, 0)), 255);
-    QCOMPARE(int(c.colors(7, 0)), 10);
-    QCOMPARE(int(c.colors(7, 1)), 20);
-    QCOMPARE(int(c.colors(7, 2)), 30);
+    QCOMPARE(c.colours.rows(), Eigen::Index{8});
+    QCOMPARE(int(c.colours(0, 0)), 255);
+    QCOMPARE(int(c.colours(7, 0)), 10);
+    QCOMPARE(int(c.colours(7, 1)), 20);
+    QCOMPARE(int(c.colours(7, 2)), 30);
   }
 
   void roundTripsExactly_data() {
@@ -93,13 +93,13 @@ private slots:
     QFETCH(bool, binary);
     QFETCH(bool, bigEndian);
     const TriangleMesh mesh = wavySheet(30);
-    const VertexColors colors = rainbow(mesh.vertexCount());
+    const VertexColours colours = rainbow(mesh.vertexCount());
     // Normals sit between the coordinates and the colours: the reader must skip them exactly.
     const Vertices normals = mesh.vertices.rowwise().normalized();
     MeshWriteOptions options;
     options.binary = binary;
     options.bigEndian = bigEndian;
-    options.colors = &colors;
+    options.colours = &colours;
     options.normals = &normals;
     options.unit = std::string("mm"); // not = "mm": GCC 12 warns falsely (-Wmaybe-uninitialized)
     const std::string bytes = encode(mesh, options);
@@ -113,7 +113,7 @@ private slots:
     const MeshContents back = readPly(bytes, "sheet.ply");
     QCOMPARE(back.mesh.vertices, mesh.vertices); // bit for bit
     QCOMPARE(back.mesh.faces, mesh.faces);
-    QCOMPARE(back.colors, colors);
+    QCOMPARE(back.colours, colours);
     QCOMPARE(back.report.polygonsTriangulated, 0);
   }
 
@@ -139,7 +139,7 @@ private slots:
     const MeshContents be = readPlyFile("cube-binary-be.ply");
     QCOMPARE(le.mesh.vertices, be.mesh.vertices);
     QCOMPARE(le.mesh.faces, be.mesh.faces);
-    QCOMPARE(le.colors, be.colors);
+    QCOMPARE(le.colours, be.colours);
   }
 
   void readsVertexRecordsWithLists() {

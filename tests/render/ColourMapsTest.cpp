@@ -1,4 +1,4 @@
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 
 #include <QtTest>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 using namespace mensura::render;
 
-class ColorMapsTest : public QObject {
+class ColourMapsTest : public QObject {
   Q_OBJECT
 private slots:
   void divergingIsCentredAndSymmetric() {
@@ -78,5 +78,5 @@ private slots:
   }
 };
 
-QTEST_APPLESS_MAIN(ColorMapsTest)
-#include "ColorMapsTest.moc"
+QTEST_APPLESS_MAIN(ColourMapsTest)
+#include "ColourMapsTest.moc"

@@ -1,4 +1,4 @@
-#include "render/ColorMaps.h"
+#include "render/ColourMaps.h"
 
 #include <vtkColorTransferFunction.h>
 #include <vtkLookupTable.h>
