@@ -244,7 +244,7 @@ struct Predictor::Impl {
   // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
   // When its result fails a plausibility check that its start passes (a fin pulled out to
   // stretch a hull), it runs again with stronger smoothness weights (stage2LambdaSchedule),
-  // and is rejected if the strongest breaks the body too. judged: out, the plausibility of the
+  // and is rejected if every one breaks the body, or two in turn break it alike. judged: out, the plausibility of the
   // returned shape when the guard assessed it (most calls judge one body: the result).
   State vertexStage(const Call& call, const State& start, StageReport& report,
                     std::optional<Plausibility>& judged) const;
@@ -368,32 +368,7 @@ Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const Stat
                                                     std::optional<Plausibility>& judged) const {
   std::optional<Plausibility> startPlausibility; // judged only once a result fails a check
   std::string broke;
-  // The weakest weight of the schedule that keeps the body plausible, tried as: the one asked
-  // for, then the strongest, and only if that passes the ones between, weakest first. Where the
-  // targets conflict the weight hardly changes the result (the paper's weighting outweighs the
-  // smoothness: the same fin, to three digits, at 0.1, 0.5 and 0.9 in the designer's latency
-  // run), so when the strongest fails too those between, which smooth less, are not tried.
-  const std::vector<double> schedule = stage2LambdaSchedule(call.parameters.lambda);
-  std::vector<double> order{schedule.front()};
-  if (schedule.size() > 1) order.push_back(schedule.back());
-  order.insert(order.end(), schedule.begin() + 1, schedule.end() - 1);
-  struct Passed {
-    State state;
-    StageReport report;
-    Plausibility plausibility;
-  };
-  std::optional<Passed> strongest; // the strongest weight's body, when it passed
-  const auto keepStrongest = [&] {
-    const int iterations = report.iterations;
-    const std::string retried = report.retriedBecause;
-    report = strongest->report;
-    report.iterations = iterations;
-    report.retriedBecause = retried;
-    judged = std::move(strongest->plausibility);
-    return strongest->state;
-  };
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const double lambda = order[i];
+  for (const double lambda : stage2LambdaSchedule(call.parameters.lambda)) {
     StageReport attempt;
     State result = vertexStageWith(call, start, lambda, attempt);
     attempt.lambda = lambda;
@@ -401,7 +376,6 @@ Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const Stat
     attempt.retriedBecause = report.retriedBecause;
     report = attempt;
     if (attempt.rejected || !judge || !call.parameters.stage2Guard) {
-      if (strongest) return keepStrongest(); // a weight between fitted worse than its start
       judged = attempt.rejected ? startPlausibility : std::nullopt; // the start was kept
       return result; // kept the start, nothing to judge by, or not asked to
     }
@@ -411,20 +385,20 @@ Predictor::Impl::State Predictor::Impl::vertexStage(const Call& call, const Stat
         plausibility.plausible() ? std::vector<std::string>{}
                                  : newFailures(plausibility, *startPlausibility);
     if (failures.empty()) {
-      if (i == 1 && order.size() > 2) { // the strongest passed: a weaker one may too
-        strongest = Passed{std::move(result), report, std::move(plausibility)};
-        continue;
-      }
       judged = std::move(plausibility);
       return result;
     }
+    // Where the targets conflict, the paper's weighting of E_m outweighs E_s at every weight:
+    // in the designer's latency run the same fin, to three digits, came out at 0.1, 0.5 and 0.9.
+    // When a stronger weight breaks the body exactly as the weaker one did (the same failures,
+    // to the digits shown), the next would too, and each attempt costs a full stage 2.
+    const bool asBefore = joined(failures) == broke;
     broke = joined(failures);
     char weight[32];
     std::snprintf(weight, sizeof weight, "lambda %g: ", lambda);
     report.retriedBecause += (report.retriedBecause.empty() ? "" : "; ") + (weight + broke);
-    if (i == 1) break; // the strongest failed: the weights between are not tried
+    if (asBefore) break;
   }
-  if (strongest) return keepStrongest();
   report.rejected = true;
   report.rejectedBecause = "every smoothness weight tried made the body implausible: " + broke;
   judged = startPlausibility;
