@@ -136,7 +136,9 @@ int runBenchMass(int argc, char** argv) {
     int massIndex = -1;
     for (int i = 0; i < model->measurementCount(); ++i)
       if (set.measurements[std::size_t(i)].isMass()) massIndex = i;
-    if (massIndex < 0) throw std::runtime_error("the built-in model has no body mass");
+    if (massIndex < 0)
+      throw std::runtime_error((file.empty() ? std::string("the built-in model") : file) +
+                               " has no body mass measurement");
     const double density = std::get<MassDefinition>(set.measurements[std::size_t(massIndex)].shape).density;
     const Predictor predictor(model, true);
     const std::vector<eval::AnsurSample> samples = eval::sampleAnsurRows(
