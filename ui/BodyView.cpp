@@ -42,6 +42,10 @@ BodyView::BodyView(DesignSession& session, Viewport& viewport, QObject* parent)
   connect(&session_, &DesignSession::shapeChanged, this,
           [this](quint64 id, Stage, bool) { onShapeChanged(id); });
   connect(&session_, &DesignSession::resultChanged, this, &BodyView::onResultChanged);
+  // Nothing more is coming: finish the frame of the body shown.
+  connect(&session_, &DesignSession::busyChanged, this, [this](bool busy) {
+    if (!busy) viewport_.setDraft(false);
+  });
   connect(&session_, &DesignSession::unitChanged, this, [this] {
     updateColourMap(false);
     viewport_.refresh();
@@ -73,6 +77,7 @@ void BodyView::onShapeChanged(quint64 id) {
   shownJob_ = std::max(shownJob_, id);
   updateColourMap(false);
   viewport_.keepFramed(); // a tall or wide body stays in view
+  viewport_.setDraft(!session_.isFinal()); // drawn fast until the body is final
   viewport_.refresh();
 }
 

@@ -166,7 +166,7 @@ bool DesignFiles::exportReport(const QString& file) {
 bool DesignFiles::saveScreenshot(const QString& file) {
   viewport_.frameBody(); // a screenshot shows the whole body, whatever the camera did
   if (!tryReport(tr("Could not save the screenshot"),
-                 [&] { writePng(viewport_.grabFramebuffer(), file); }))
+                 [&] { writePng(viewport_.finishedFrame(), file); }))
     return false;
   emit status(tr("Saved %1").arg(file));
   return true;

@@ -7,6 +7,7 @@
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 
+#include <QGuiApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -30,7 +31,8 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
   window_->SetFrameBlitModeToNoBlit();
   scene_.attachTo(*window_);
   // Edges smoothed by FXAA, one pass over the finished frame, instead of 4x MSAA, which Mesa's
-  // software renderer (llvmpipe, all this machine kind has) pays for at every fragment.
+  // software renderer (llvmpipe, all this machine kind has) pays for at every fragment; not on
+  // draft frames (setDraft).
   scene_.renderer()->UseFXAAOn();
   window_->AddObserver(vtkCommand::WindowMakeCurrentEvent, this, &Viewport::onMakeCurrent);
   window_->AddObserver(vtkCommand::WindowIsCurrentEvent, this, &Viewport::onIsCurrent);
@@ -143,8 +145,24 @@ void Viewport::frameBody() {
   update();
 }
 
+void Viewport::setDraft(bool draft) {
+  if (draft == draft_) return;
+  draft_ = draft;
+  update();
+}
+
+QImage Viewport::finishedFrame() {
+  finishing_ = true;
+  QImage image = grabFramebuffer();
+  finishing_ = false;
+  update(); // the screen again as it was
+  return image;
+}
+
 void Viewport::paintGL() {
   if (!window_->GetReadyForRendering()) return;
+  const bool dragging = dragged_ && QGuiApplication::mouseButtons() != Qt::NoButton;
+  scene_.renderer()->SetUseFXAA(finishing_ || !(draft_ || dragging));
   inPaint_ = true;
   window_->Render();
   inPaint_ = false;
@@ -204,6 +222,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+  if (dragged_) update(); // the finished frame after a drag's draft frames
   switch (event->button()) {
   case Qt::LeftButton: {
     forwardMouse(event, vtkCommand::LeftButtonReleaseEvent);

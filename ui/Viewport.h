@@ -8,6 +8,7 @@
 
 #include <vtkNew.h>
 
+#include <QImage>
 #include <QOpenGLWidget>
 #include <QPoint>
 
@@ -42,6 +43,13 @@ public:
   double framingShare() const { return scene_.framingShare(aspect()); }
   // Call after changing the scene; schedules a repaint.
   void refresh() { update(); }
+  // Draft frames, for a body on its way to its final shape and while a mouse button drags the
+  // camera, skip the FXAA pass: a third of a frame on Mesa's software renderer (34 -> 21 ms
+  // at 448 x 824). The next frame after setDraft(false) or the release is smoothed again.
+  void setDraft(bool draft);
+  bool draft() const { return draft_; }
+  // The view as a finished (smoothed) frame, whatever is on screen: for screenshots.
+  QImage finishedFrame();
   // Frames drawn so far (paintGL calls), for tests and latency measurement.
   long framesDrawn() const { return framesDrawn_; }
 
@@ -86,6 +94,8 @@ private:
   bool autoFrame_ = true;
   QPoint pressPosition_;
   bool dragged_ = false;
+  bool draft_ = false;
+  bool finishing_ = false; // finishedFrame() is drawing
   long framesDrawn_ = 0;
 };
 

@@ -1,5 +1,6 @@
 // The Qt6 viewport hosting VTK (runs under xvfb-run): it draws the body, the mouse rotates the
-// camera, a click on a drawn measurement picks it, and keys switch views.
+// camera, a click on a drawn measurement picks it, keys switch views, and draft frames skip the
+// edge smoothing.
 #include "ui/Viewport.h"
 
 #include "core/mesh/AnalyticShapes.h"
@@ -76,6 +77,21 @@ private slots:
              qPrintable(QString("only %1 body pixels").arg(bodyPixels(image))));
     // Opaque, not a transparent grab.
     QCOMPARE(image.pixelColor(5, 5).alpha(), 255);
+  }
+  // A draft frame skips the edge smoothing, so its silhouette differs from the finished
+  // frame's; finishedFrame() smooths whatever is on screen, and ending the draft smooths again.
+  void draftFramesSkipTheSmoothing() {
+    const QImage finished = viewport_->grabFramebuffer();
+    viewport_->setDraft(true);
+    const QImage draft = viewport_->grabFramebuffer();
+    QVERIFY(!viewport_->scene().renderer()->GetUseFXAA());
+    QVERIFY(draft != finished);
+    // The same body, with rougher edges.
+    QVERIFY(std::abs(bodyPixels(draft) - bodyPixels(finished)) < bodyPixels(finished) / 50);
+    QCOMPARE(viewport_->finishedFrame(), finished);
+    QVERIFY(viewport_->draft());
+    viewport_->setDraft(false);
+    QCOMPARE(viewport_->grabFramebuffer(), finished);
   }
   void dragRotatesTheCamera() {
     const Eigen::Vector3d before = cameraPosition(*viewport_);
