@@ -104,7 +104,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusText_->setText(step + QString::fromUtf8("\u2026"));
     progress_->show();
     progress_->setRange(0, std::max(total, 1));
-    progress_->setValue(done);
+    setProgressValue(done);
     cancelLoad_->show();
     loading_->progress(step, done, total);
   });
@@ -432,6 +432,15 @@ void MainWindow::rebuildRecentMenu() {
   recentMenu_->setEnabled(!recent.isEmpty());
 }
 
+void MainWindow::setProgressValue(int value) {
+  // QProgressBar::setValue repaints at once, which flushes the whole window and with it draws
+  // the 3D view: 14-44 ms on the GUI thread at every stage of every prediction. With updates
+  // off it only schedules a paint, drawn with the next frame.
+  progress_->setUpdatesEnabled(false);
+  progress_->setValue(value);
+  progress_->setUpdatesEnabled(true);
+}
+
 void MainWindow::updateStatus() {
   if (!session_.hasModel()) return;
   const bool busy = !session_.isFinal();
@@ -441,7 +450,7 @@ void MainWindow::updateStatus() {
     progress_->setRange(0, 3);
     progress_->setFormat(tr("%v of 3 stages"));
     const int done = session_.shape() ? int(session_.shapeStage()) + 1 : 0;
-    progress_->setValue(std::min(done, 3));
+    setProgressValue(std::min(done, 3));
   } else if (session_.result()) {
     progress_->hide();
     progress_->setFormat("%p%");

@@ -98,6 +98,7 @@ private:
   void rebuildRecentMenu();
   void updateTitle();
   void updateStatus();
+  void setProgressValue(int value); // without QProgressBar's synchronous repaint
   void onModelLoaded(std::shared_ptr<const LoadedModel> model, bool fromCache);
   void onModelFailed(const QString& message);
 
