@@ -155,7 +155,7 @@ QImage Viewport::finishedFrame() {
   finishing_ = true;
   QImage image = grabFramebuffer();
   finishing_ = false;
-  update(); // the screen again as it was
+  if (draft_) update(); // the screen as it was: a draft again
   return image;
 }
 

@@ -244,8 +244,9 @@ struct Predictor::Impl {
   // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
   // When its result fails a plausibility check that its start passes (a fin pulled out to
   // stretch a hull), it runs again with stronger smoothness weights (stage2LambdaSchedule),
-  // and is rejected if every one breaks the body, or two in turn break it alike. judged: out, the plausibility of the
-  // returned shape when the guard assessed it (most calls judge one body: the result).
+  // and is rejected if every one breaks the body, or two in turn break it alike. judged: out,
+  // the plausibility of the returned shape when the guard assessed it (most calls judge one
+  // body: the result).
   State vertexStage(const Call& call, const State& start, StageReport& report,
                     std::optional<Plausibility>& judged) const;
   State vertexStageWith(const Call& call, const State& start, double lambda,
