@@ -251,7 +251,34 @@ struct Predictor::Impl {
                     std::optional<Plausibility>& judged) const;
   State vertexStageWith(const Call& call, const State& start, double lambda,
                         StageReport& report) const;
+  // The pipeline's stages 1 and 2 as predict() runs them, writing what they did into result.
+  // Stage 1 weighs each measurement by its error in mm, guarded; returns its shape.
+  State stage1(const Call& call, const State& featureAnalysisState, PredictionResult& result) const;
+  // Stage 2 from stage 1's shape, with its two retries below when it is rejected; returns the
+  // final shape. judged: out, its plausibility when the guard assessed it.
+  State stage2(const Call& call, State state, const State& featureAnalysisState,
+               PredictionResult& result, std::optional<Plausibility>& judged) const;
+  // Stage 2 again from the paper's stage 1, which meets lengths first; replaces state (and
+  // result's stage reports) when that fits the targets better.
+  void retryFromPaperStage1(const Call& call, const State& featureAnalysisState, State& state,
+                            PredictionResult& result, std::optional<Plausibility>& judged) const;
+  // Both stages again without the given weight; replaces state when that fits every target,
+  // the weight counted, better.
+  void retryWithoutWeight(const Call& call, const State& featureAnalysisState, State& state,
+                          PredictionResult& result, std::optional<Plausibility>& judged) const;
 };
+
+namespace {
+// Each measurement's value at a stage's shape, into result.measurements[].*stage and .achieved.
+void recordOutcomes(const Measured& measured, double MeasurementOutcome::*stage,
+                    PredictionResult& result) {
+  for (std::size_t i = 0; i < result.measurements.size(); ++i) {
+    MeasurementOutcome& o = result.measurements[i];
+    o.*stage = o.achieved = measured.values(Eigen::Index(i));
+    o.defect = measured.linearisations[i].defect;
+  }
+}
+} // namespace
 
 Predictor::Impl::State Predictor::Impl::featureAnalysis(const Call& call,
                                                         PredictionResult& result) const {
@@ -460,6 +487,107 @@ Predictor::Impl::State Predictor::Impl::vertexStageWith(const Call& call, const 
   return keep(result.measured, start.measured, report) ? result : start;
 }
 
+Predictor::Impl::State Predictor::Impl::stage1(const Call& call,
+                                                const State& featureAnalysisState,
+                                                PredictionResult& result) const {
+  const StageClock clock;
+  // Each measurement by its error in mm (EnergyWeighting::PerMeasurement): with the paper's
+  // weights stature outweighs a girth by 10^8, and from a feature-analysis start whose girths
+  // were 2 mm off stage 1 met the lengths to a micrometre and left the girths 10-40 mm off.
+  State state = guardStage1(call, featureAnalysisState,
+                            shapeSpaceStage(call, featureAnalysisState, result.stage1,
+                                            EnergyWeighting::PerMeasurement),
+                            result.stage1);
+  clock.stop(result.stage1);
+  result.stage1.misfit = state.measured.misfit;
+  recordOutcomes(state.measured, &MeasurementOutcome::afterStage1, result);
+  call.report(Stage::Stage1, call.parameters.s - 1, result.stage1.iterations,
+              result.stage1.finalEnergy, state.shape, true);
+  return state;
+}
+
+Predictor::Impl::State Predictor::Impl::stage2(const Call& call, State state,
+                                                const State& featureAnalysisState,
+                                                PredictionResult& result,
+                                                std::optional<Plausibility>& judged) const {
+  const StageClock clock;
+  state = vertexStage(call, state, result.stage2, judged);
+  if (result.stage2.rejected) retryFromPaperStage1(call, featureAnalysisState, state, result, judged);
+  if (result.stage2.rejected && call.weightGiven())
+    retryWithoutWeight(call, featureAnalysisState, state, result, judged);
+  clock.stop(result.stage2);
+  result.stage2.misfit = state.measured.misfit;
+  recordOutcomes(state.measured, &MeasurementOutcome::achieved, result);
+  call.report(Stage::Stage2, call.parameters.s - 1, result.stage2.iterations,
+              result.stage2.finalEnergy, state.shape, true);
+  return state;
+}
+
+// Stage 2 meets a girth by moving a band of vertices, a straight length only by moving its two
+// ends. Where stage 1's balance left lengths a few mm off and every stage-2 weight pulled a fin,
+// stage 2 starts again from the paper's stage 1, which meets lengths first.
+void Predictor::Impl::retryFromPaperStage1(const Call& call, const State& featureAnalysisState,
+                                           State& state, PredictionResult& result,
+                                           std::optional<Plausibility>& judged) const {
+  StageReport paperStage1, again;
+  std::optional<Plausibility> judgedAgain;
+  const State start = guardStage1(
+      call, featureAnalysisState,
+      shapeSpaceStage(call, featureAnalysisState, paperStage1, EnergyWeighting::Paper),
+      paperStage1);
+  State other = vertexStage(call, start, again, judgedAgain);
+  if (again.rejected || !(other.measured.misfit < state.measured.misfit)) return;
+  again.iterations += result.stage2.iterations;
+  again.retriedBecause = "from stage 1's shape: " + result.stage2.rejectedBecause +
+                         "; started again from the paper's stage 1" +
+                         (again.retriedBecause.empty() ? "" : "; " + again.retriedBecause);
+  result.stage2 = again;
+  result.stage1.iterations += paperStage1.iterations;
+  result.stage1.misfit = start.measured.misfit;
+  result.stage1.rejected = paperStage1.rejected;
+  result.stage1.rejectedBecause = paperStage1.rejectedBecause;
+  result.stage1Vertices = *start.shape;
+  recordOutcomes(start.measured, &MeasurementOutcome::afterStage1, result);
+  state = std::move(other);
+  judged = std::move(judgedAgain);
+}
+
+// The weight may be what the lengths and girths cannot meet together on this population (ANSUR
+// men row 1827, every measurement given through a small model: buttock 61 mm off with the
+// weight, within 5 mm without). Both stages run again without it, and that body is kept if it
+// fits all the targets, the weight counted as its cube side, better: the weight yields, and the
+// report shows by how much.
+void Predictor::Impl::retryWithoutWeight(const Call& call, const State& featureAnalysisState,
+                                         State& state, PredictionResult& result,
+                                         std::optional<Plausibility>& judged) const {
+  Call relaxed = call;
+  for (std::size_t g = 0; g < relaxed.given.size(); ++g)
+    if (relaxed.definition(relaxed.given[g]).isMass()) {
+      relaxed.given.erase(relaxed.given.begin() + std::ptrdiff_t(g));
+      relaxed.givenValues.erase(relaxed.givenValues.begin() + std::ptrdiff_t(g));
+      break;
+    }
+  if (!relaxed.fitting()) return;
+  StageReport relaxedStage1, relaxedStage2;
+  std::optional<Plausibility> judgedRelaxed;
+  const State start = guardStage1(relaxed, featureAnalysisState,
+                                  shapeSpaceStage(relaxed, featureAnalysisState, relaxedStage1,
+                                                  EnergyWeighting::PerMeasurement),
+                                  relaxedStage1);
+  State other = vertexStage(relaxed, start, relaxedStage2, judgedRelaxed);
+  other.measured = call.measure(*other.shape); // the misfit with the weight counted
+  if (relaxedStage2.rejected || !(other.measured.misfit < state.measured.misfit)) return;
+  relaxedStage2.iterations += result.stage2.iterations;
+  relaxedStage2.retriedBecause = "with the weight: " + result.stage2.rejectedBecause +
+                                 "; the lengths and girths fitted without the weight, which yields";
+  result.stage2 = relaxedStage2;
+  result.stage1.iterations += relaxedStage1.iterations;
+  result.stage1Vertices = *start.shape;
+  recordOutcomes(call.measure(*start.shape), &MeasurementOutcome::afterStage1, result);
+  state = std::move(other);
+  judged = std::move(judgedRelaxed);
+}
+
 PredictionResult Predictor::Impl::predict(const Targets& targets,
                                           const PredictionParameters& parameters,
                                           const ProgressCallback& progress,
@@ -498,108 +626,18 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   clock.stop(result.featureAnalysis);
   result.featureAnalysis.misfit = state.measured.misfit;
   result.featureAnalysisVertices = *state.shape;
-  const auto record = [&](const State& s, double MeasurementOutcome::*stage) {
-    for (int i = 0; i < count; ++i) {
-      MeasurementOutcome& o = result.measurements[std::size_t(i)];
-      o.*stage = o.achieved = s.measured.values(i);
-      o.defect = s.measured.linearisations[std::size_t(i)].defect;
-    }
-  };
-  record(state, &MeasurementOutcome::afterFeatureAnalysis);
-  record(state, &MeasurementOutcome::afterStage1);
+  recordOutcomes(state.measured, &MeasurementOutcome::afterFeatureAnalysis, result);
+  recordOutcomes(state.measured, &MeasurementOutcome::afterStage1, result);
   call.report(Stage::FeatureAnalysis, 0, 0, 0.0, state.shape, true);
 
   const State featureAnalysisState = state;
-  if (parameters.method != Method::FeatureAnalysis && call.fitting()) {
-    const StageClock stage1;
-    // Each measurement by its error in mm (EnergyWeighting::PerMeasurement): with the paper's
-    // weights stature outweighs a girth by 10^8, and from a feature-analysis start whose girths
-    // were 2 mm off stage 1 met the lengths to a micrometre and left the girths 10-40 mm off.
-    state = guardStage1(call, state,
-                        shapeSpaceStage(call, state, result.stage1, EnergyWeighting::PerMeasurement),
-                        result.stage1);
-    stage1.stop(result.stage1);
-    result.stage1.misfit = state.measured.misfit;
-    record(state, &MeasurementOutcome::afterStage1);
-    call.report(Stage::Stage1, parameters.s - 1, result.stage1.iterations,
-                result.stage1.finalEnergy, state.shape, true);
-  }
+  if (parameters.method != Method::FeatureAnalysis && call.fitting())
+    state = stage1(call, featureAnalysisState, result);
   result.stage1Vertices = *state.shape;
 
   std::optional<Plausibility> judged; // the final shape's, if stage 2 judged it already
-  if (parameters.method == Method::Full && call.fitting()) {
-    const StageClock stage2;
-    state = vertexStage(call, state, result.stage2, judged);
-    // Stage 2 meets a girth by moving a band of vertices, a straight length only by moving its
-    // two ends. Where stage 1's balance left lengths a few mm off and every stage-2 weight pulled
-    // a fin, start stage 2 again from the paper's stage 1, which meets lengths first.
-    if (result.stage2.rejected) {
-      StageReport paperStage1, again;
-      std::optional<Plausibility> judgedAgain;
-      const State start = guardStage1(
-          call, featureAnalysisState,
-          shapeSpaceStage(call, featureAnalysisState, paperStage1, EnergyWeighting::Paper),
-          paperStage1);
-      State other = vertexStage(call, start, again, judgedAgain);
-      if (!again.rejected && other.measured.misfit < state.measured.misfit) {
-        again.iterations += result.stage2.iterations;
-        again.retriedBecause = "from stage 1's shape: " + result.stage2.rejectedBecause +
-                               "; started again from the paper's stage 1" +
-                               (again.retriedBecause.empty() ? "" : "; " + again.retriedBecause);
-        result.stage2 = again;
-        result.stage1.iterations += paperStage1.iterations;
-        result.stage1.misfit = start.measured.misfit;
-        result.stage1.rejected = paperStage1.rejected;
-        result.stage1.rejectedBecause = paperStage1.rejectedBecause;
-        result.stage1Vertices = *start.shape;
-        record(start, &MeasurementOutcome::afterStage1);
-        state = std::move(other);
-        judged = std::move(judgedAgain);
-      }
-    }
-    // Still rejected with a weight given: the weight may be what the lengths and girths cannot
-    // meet together on this population (ANSUR men row 1827, every measurement given through a
-    // small model: buttock 61 mm off with the weight, within 5 mm without). Both stages run
-    // again without it, and that body is kept if it fits all the targets, the weight counted as
-    // its cube side, better: the weight yields, and the report shows by how much.
-    if (result.stage2.rejected && call.weightGiven()) {
-      Call relaxed = call;
-      for (std::size_t g = 0; g < relaxed.given.size(); ++g)
-        if (relaxed.definition(relaxed.given[g]).isMass()) {
-          relaxed.given.erase(relaxed.given.begin() + std::ptrdiff_t(g));
-          relaxed.givenValues.erase(relaxed.givenValues.begin() + std::ptrdiff_t(g));
-          break;
-        }
-      if (relaxed.fitting()) {
-        StageReport relaxedStage1, relaxedStage2;
-        std::optional<Plausibility> judgedRelaxed;
-        State start = guardStage1(relaxed, featureAnalysisState,
-                                  shapeSpaceStage(relaxed, featureAnalysisState, relaxedStage1,
-                                                  EnergyWeighting::PerMeasurement),
-                                  relaxedStage1);
-        State other = vertexStage(relaxed, start, relaxedStage2, judgedRelaxed);
-        other.measured = call.measure(*other.shape); // the misfit with the weight counted
-        if (!relaxedStage2.rejected && other.measured.misfit < state.measured.misfit) {
-          relaxedStage2.iterations += result.stage2.iterations;
-          relaxedStage2.retriedBecause =
-              "with the weight: " + result.stage2.rejectedBecause +
-              "; the lengths and girths fitted without the weight, which yields";
-          result.stage2 = relaxedStage2;
-          result.stage1.iterations += relaxedStage1.iterations;
-          result.stage1Vertices = *start.shape;
-          record(State{start.z, start.shape, call.measure(*start.shape)},
-                 &MeasurementOutcome::afterStage1);
-          state = std::move(other);
-          judged = std::move(judgedRelaxed);
-        }
-      }
-    }
-    stage2.stop(result.stage2);
-    result.stage2.misfit = state.measured.misfit;
-    record(state, &MeasurementOutcome::achieved);
-    call.report(Stage::Stage2, parameters.s - 1, result.stage2.iterations,
-                result.stage2.finalEnergy, state.shape, true);
-  }
+  if (parameters.method == Method::Full && call.fitting())
+    state = stage2(call, std::move(state), featureAnalysisState, result, judged);
   // Errors are against what was asked, not against the targets moved to close a triangle.
   for (const TargetAdjustment& a : result.adjustedTargets)
     result.measurements[std::size_t(a.measurement)].target = a.given;
