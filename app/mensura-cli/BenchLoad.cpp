@@ -1,5 +1,5 @@
-// mensura-cli bench --suite load: how long loading a registered training set takes (issue 2:
-// "300 subjects of 30k vertices should take seconds, not minutes"). Times loadTrainingSet on a
+// mensura-cli bench --suite load: how long loading a registered training set takes (300
+// subjects of 30k vertices should take seconds, not minutes). Times loadTrainingSet on a
 // given set, or on a synthetic set it writes first: smoothly perturbed copies of the closed,
 // body-sized test mesh, with the synthetic body-like measurement set, as binary PLY.
 #include "Benchmark.h"

@@ -1,5 +1,5 @@
-// mensura-cli bench --suite makehuman: how long importing a MakeHuman population takes (issue 3
-// asks for the generation time): importMakeHuman in memory (base mesh, measurement set, parsing
+// mensura-cli bench --suite makehuman: how long importing a MakeHuman population takes (the
+// generation time): importMakeHuman in memory (base mesh, measurement set, parsing
 // every needed target once, morphing and measuring each subject), then writing the set.
 #include "Benchmark.h"
 #include "CommandLine.h"

@@ -1,4 +1,4 @@
-// mensura-cli bench --suite mass: body weight on real people (issue 17). For a seeded sample of
+// mensura-cli bench --suite mass: body weight on real people. For a seeded sample of
 // ANSUR II rows of each sex, through the built-in model of that sex:
 //  - calibration: the body predicted from every mapped measurement but the weight; the density
 //    that makes those bodies weigh what the people did, in the least-squares sense

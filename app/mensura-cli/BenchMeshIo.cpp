@@ -1,4 +1,4 @@
-// mensura-cli bench --suite mesh-io: how fast meshes are read and written (issue 2: a training
+// mensura-cli bench --suite mesh-io: how fast meshes are read and written (a training
 // set of 300 x 30k vertices must load in seconds). Times, as medians, reading each format from a
 // file (whole read: file, parse, triangulate, validate), parsing alone from memory, encoding,
 // and the complete atomic write (temporary file, fsync, rename), on the body-sized test mesh or

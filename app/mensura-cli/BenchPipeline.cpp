@@ -1,4 +1,4 @@
-// mensura-cli bench --suite pipeline: the speed goals of issue 4 (one core: feature analysis
+// mensura-cli bench --suite pipeline: the pipeline's speed goals (one core: feature analysis
 // <= 5 ms, stage 1 <= 100 ms, the whole prediction <= 1 s at 60k triangles), as medians per
 // stage against the mesh size and the number of measurements given.
 //
@@ -138,7 +138,7 @@ Medians timePredictions(const Predictor& predictor, const Case& c, int given, in
           sampleMedian(cpu), int(sampleMedian(it1)), int(sampleMedian(it2))};
 }
 
-// Accuracy (issue 4): train on all but the first `heldOut` subjects of a set, measure those
+// Accuracy: train on all but the first `heldOut` subjects of a set, measure those
 // digitally, give all their measurements as targets and report per method and measurement
 // kind the mean and max absolute error of the final shape; and how often full is worse than fa.
 int runAccuracy(const std::string& setDir, int heldOut, PredictionParameters p) {

@@ -1,4 +1,4 @@
-// mensura-cli bench --suite real: real people through the built-in models (issue 13). Every row
+// mensura-cli bench --suite real: real people through the built-in models. Every row
 // of ANSUR-style CSVs goes through the model of its sex, in parallel, with every mapped
 // measurement given and/or only the four a designer sets first; --sweep takes each slider
 // alone to its minimum and maximum (the population's +-4 SD) and to +-3 SD. It reports, per
@@ -35,8 +35,8 @@ namespace {
 const std::vector<std::string> fourMeasurements{"stature", "chest_circumference",
                                                 "waist_circumference", "buttock_circumference"};
 
-// The limits of a body "broken" in issue 13's sense: a girth more than 10 mm off, a weight more
-// than 1 % (issue 17's goal), any other measurement more than 1 mm.
+// The limits of a "broken" body: a girth more than 10 mm off, a weight more than 1 %, any other
+// measurement more than 1 mm.
 double brokenLimit(const MeasurementDefinition& m, double target) {
   if (m.isMass()) return 0.01 * target;
   return m.kind() == MeasurementKind::Circumference || m.kind() == MeasurementKind::Composite ? 10.0

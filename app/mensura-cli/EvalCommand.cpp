@@ -65,7 +65,7 @@ int runEval(int argc, char** argv) {
       .option("methods", "LIST", "fa, sgplvm, pca (our stage 1), full (our pipeline)",
               "fa,sgplvm,pca,full")
       .option("seed", "S", "random seed: split, draws and ANSUR rows", "1")
-      .option("json", "OUT.json", "write the report (issue 5's schema)")
+      .option("json", "OUT.json", "write the report (its schema: docs/evaluation.md)")
       .option("markdown", "OUT.md", "write the tables (layout of the paper's Tables 2 and 3)")
       .option("plots", "DIR", "write PNG charts (and the small-set strip) here; needs a display")
       .option("ansur", "DIR", "ANSUR II folder for meas", "../shared/data/ansur2")

@@ -1,5 +1,5 @@
 #pragma once
-// The evaluation's machine-readable report (issue 5's schema):
+// The evaluation's machine-readable report (documented in docs/evaluation.md):
 //   {"protocols": {"<protocol>": {"<method>": {
 //       "mean_error_mm": x,
 //       "per_measurement": {"<name>": {"mean": .., "std": .., "max": ..}},

@@ -1,5 +1,5 @@
 #pragma once
-// Whether a predicted body is still "human" by the two tests of issue 5: its projection onto the
+// Whether a predicted body is still "human" by two tests (docs/evaluation.md): its projection onto the
 // PCA shape space lies past l standard deviations along some component, or its roughness (the
 // Laplacian energy of core/model/Roughness.h) exceeds the roughest training mesh by more than
 // 20%. Feature analysis and stage 1 clamp at l, so for them only roughness can fail; stage 2

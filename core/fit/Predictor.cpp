@@ -445,7 +445,8 @@ Predictor::Impl::State Predictor::Impl::vertexStageWith(const Call& call, const 
   // Stage 2 weighs segments as the paper does, where a mass taken as one segment of its cube
   // side (about 430 mm) outweighs a girth by 10^5 per mm: a weight that disagreed with the
   // girths (ANSUR men row 3217, every measurement given) was met by pulling a girth 46 mm off.
-  // Instead a 1 % weight error costs what a 10 mm girth error does, issue 13's and 17's limits:
+  // Instead a 1 % weight error costs what a 10 mm girth error does, the limits of a broken body
+  // (bench --suite real):
   // a girth of ~100 hull segments costs ~4 per mm^2, so the cube side's ~1.4 mm per 1 % gets a
   // stiffness of sqrt(4 (10 / 1.4)^2) ~ 14 on its per-measurement residual.
   const std::optional<MassEnergy> mass =

@@ -1,6 +1,6 @@
 // Runs the real mensura-cli binary: `eval` on a small toy population written to a temporary
 // folder (every method on close, a Mahalanobis shell and real), checking the JSON report against
-// issue 5's schema and the Markdown tables, that full fits the digital measurements of held-out
+// its documented schema and the Markdown tables, that full fits the digital measurements of held-out
 // subjects more closely than feature analysis, the --help defaults, and a usage error.
 #include "core/io/Json.h"
 #include "core/io/TrainingSetFile.h"

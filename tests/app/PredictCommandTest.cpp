@@ -1,5 +1,5 @@
 // Runs the real mensura-cli binary: `train` on the analytic cylinder set of tests/data/sets,
-// then `predict` from it, and predict's one-line errors (issue 4): an unknown measurement
+// then `predict` from it, and predict's one-line errors: an unknown measurement
 // (listing the valid ones), a negative, absurd or non-numeric value, a missing model and a
 // model from another format version, each naming the file, with a non-zero exit.
 #include "core/io/Json.h"

@@ -1,6 +1,6 @@
 // The evaluation's summaries and reports on a hand-made result with known numbers: summarise()
 // (mean over every given error, per-measurement mean / sample std / max, pooled vertex error,
-// the outside share), the JSON report in issue 5's schema, and the Markdown tables in the
+// the outside share), the JSON report in its documented schema, and the Markdown tables in the
 // layout of the paper's Tables 2 and 3.
 #include "core/eval/JsonReport.h"
 #include "core/eval/MarkdownReport.h"

@@ -287,7 +287,7 @@ private slots:
 
     // Real people lie where the population does: the Mahalanobis distance of ANSUR II's rows
     // on the population's Gaussian of their measurements (one per ANSUR column) is distributed
-    // like that of the population's own bodies, median within 1.5 times (issue 13). With the
+    // like that of the population's own bodies, median within 1.5 times. With the
     // sleeve outseam left the sum of the arm lengths it was 5.1 times for the men.
     const std::filesystem::path csv = std::filesystem::path(MENSURA_SHARED_DATA_DIR) / "ansur2" /
         (Sex(sex) == Sex::Male ? "ANSUR II MALE Public.csv" : "ANSUR II FEMALE Public.csv");
