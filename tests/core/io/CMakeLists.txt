@@ -27,3 +27,4 @@ add_test(NAME CylinderSetIsItsGeneratorsOutput COMMAND ${CMAKE_COMMAND}
   -DCOMMITTED=${MENSURA_TEST_DATA_DIR}/sets/cylinders
   -P ${CMAKE_CURRENT_SOURCE_DIR}/CompareGeneratedSet.cmake)
 mensura_add_test(PredictionReportTest SOURCES PredictionReportTest.cpp)
+mensura_add_test(PlausibilityJsonTest SOURCES PlausibilityJsonTest.cpp)
