@@ -28,3 +28,4 @@ add_test(NAME CylinderSetIsItsGeneratorsOutput COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/CompareGeneratedSet.cmake)
 mensura_add_test(PredictionReportTest SOURCES PredictionReportTest.cpp)
 mensura_add_test(PlausibilityJsonTest SOURCES PlausibilityJsonTest.cpp)
+mensura_add_test(MeshContentsTest SOURCES MeshContentsTest.cpp)
