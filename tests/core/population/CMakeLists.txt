@@ -8,3 +8,4 @@ mensura_add_test(SynthPopulationTest SOURCES SynthPopulationTest.cpp ExtremeScor
 mensura_add_test(SynthTemplateLandmarksTest SOURCES SynthTemplateLandmarksTest.cpp ExtremeScores.h TIMEOUT 600)
 mensura_add_test(AnsurPercentilesTest SOURCES AnsurPercentilesTest.cpp)
 mensura_add_test(BodySizeTest SOURCES BodySizeTest.cpp)
+mensura_add_test(MakeHumanRandomTest SOURCES MakeHumanRandomTest.cpp)
