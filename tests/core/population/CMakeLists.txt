@@ -9,3 +9,4 @@ mensura_add_test(SynthTemplateLandmarksTest SOURCES SynthTemplateLandmarksTest.c
 mensura_add_test(AnsurPercentilesTest SOURCES AnsurPercentilesTest.cpp)
 mensura_add_test(BodySizeTest SOURCES BodySizeTest.cpp)
 mensura_add_test(MakeHumanRandomTest SOURCES MakeHumanRandomTest.cpp)
+mensura_add_test(SynthProfileTest SOURCES SynthProfileTest.cpp)
