@@ -29,3 +29,4 @@ add_test(NAME CylinderSetIsItsGeneratorsOutput COMMAND ${CMAKE_COMMAND}
 mensura_add_test(PredictionReportTest SOURCES PredictionReportTest.cpp)
 mensura_add_test(PlausibilityJsonTest SOURCES PlausibilityJsonTest.cpp)
 mensura_add_test(MeshContentsTest SOURCES MeshContentsTest.cpp)
+mensura_add_test(MeshBuilderTest SOURCES MeshBuilderTest.cpp)
