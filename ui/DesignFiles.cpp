@@ -173,8 +173,10 @@ bool DesignFiles::saveScreenshot(const QString& file) {
 }
 
 bool DesignFiles::saveWindowScreenshot(const QString& file) {
-  return tryReport(tr("Could not save the screenshot"),
-                   [&] { writePng(window_.grab().toImage(), file); });
+  return tryReport(tr("Could not save the screenshot"), [&] {
+    const QImage image = viewport_.whileFinished([&] { return window_.grab().toImage(); });
+    writePng(image, file);
+  });
 }
 
 QString DesignFiles::askDesignFileToSave() {

@@ -6,6 +6,7 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 
 #include <QGuiApplication>
 #include <QKeyEvent>
@@ -14,11 +15,19 @@
 #include <QOpenGLExtraFunctions>
 #include <QWheelEvent>
 
+#include <algorithm>
+
 namespace mensura::ui {
 
 namespace {
 constexpr int clickSlop = 4; // pixels a click may move and still be a click
+
+template <typename Visit> void forEachRenderer(vtkRendererCollection* renderers, Visit visit) {
+  vtkCollectionSimpleIterator it;
+  renderers->InitTraversal(it);
+  while (vtkRenderer* r = renderers->GetNextRenderer(it)) visit(r);
 }
+} // namespace
 
 Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
@@ -152,26 +161,37 @@ void Viewport::setDraft(bool draft) {
 }
 
 QImage Viewport::finishedFrame() {
-  finishing_ = true;
-  QImage image = grabFramebuffer();
-  finishing_ = false;
-  if (draft_) update(); // the screen as it was: a draft again
-  return image;
+  return whileFinished([this] { return grabFramebuffer(); });
 }
 
 void Viewport::paintGL() {
   if (!window_->GetReadyForRendering()) return;
   const bool dragging = dragged_ && QGuiApplication::mouseButtons() != Qt::NoButton;
-  scene_.renderer()->SetUseFXAA(finishing_ || !(draft_ || dragging));
+  const bool draftFrame = !finishing_ && (draft_ || dragging);
+  scene_.renderer()->SetUseFXAA(!draftFrame);
+  // A draft is drawn at half the size, in the lower-left quarter of VTK's framebuffer, and
+  // scaled up by the blit: a quarter of the fragments. The viewports are restored at once, so
+  // that between frames the camera, picking and the interactor see the whole view.
+  const int* size = window_->GetSize();
+  const int w = size[0], h = size[1];
+  const int dw = draftFrame ? std::max(1, w / 2) : w, dh = draftFrame ? std::max(1, h / 2) : h;
+  vtkRendererCollection* renderers = window_->GetRenderers();
+  if (draftFrame) forEachRenderer(renderers, [&](vtkRenderer* r) {
+      r->SetViewport(0.0, 0.0, double(dw) / w, double(dh) / h);
+    });
   inPaint_ = true;
   window_->Render();
   inPaint_ = false;
+  if (draftFrame) forEachRenderer(renderers, [](vtkRenderer* r) { r->SetViewport(0, 0, 1, 1); });
 
   // VTK drew into its own framebuffer: copy it into Qt's.
   QOpenGLExtraFunctions* f = context()->extraFunctions();
   window_->GetState()->ResetFramebufferBindings();
   f->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-  window_->BlitDisplayFramebuffer();
+  // VTK's viewport of a draft may end a pixel short of dw x dh: the last row and column would
+  // show the frame before, so they are left out of the copy.
+  const int sw = draftFrame ? dw - 1 : w, sh = draftFrame ? dh - 1 : h;
+  window_->BlitDisplayFramebuffer(0, 0, 0, sw, sh, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
   // Qt composes with alpha: make the frame opaque.
   f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
   f->glClearColor(0, 0, 0, 1);

@@ -44,12 +44,25 @@ public:
   // Call after changing the scene; schedules a repaint.
   void refresh() { update(); }
   // Draft frames, for a body on its way to its final shape and while a mouse button drags the
-  // camera, skip the FXAA pass: a third of a frame on Mesa's software renderer (34 -> 21 ms
-  // at 448 x 824). The next frame after setDraft(false) or the release is smoothed again.
+  // camera, are drawn at half size and scaled up, without the FXAA pass: on Mesa's software
+  // renderer a finished frame took 34 ms at 448 x 824, without FXAA 21. The next frame after
+  // setDraft(false) or the release is finished again.
   void setDraft(bool draft);
   bool draft() const { return draft_; }
-  // The view as a finished (smoothed) frame, whatever is on screen: for screenshots.
+  // The view as a finished frame, whatever is on screen: for screenshots.
   QImage finishedFrame();
+  // The frames drawn while `grab` runs (QWidget::grab of the window, say) are finished ones.
+  template <typename Grab> auto whileFinished(Grab grab) {
+    finishing_ = true;
+    struct Restore {
+      Viewport& v;
+      ~Restore() {
+        v.finishing_ = false;
+        if (v.draft_) v.update();
+      }
+    } restore{*this};
+    return grab();
+  }
   // Frames drawn so far (paintGL calls), for tests and latency measurement.
   long framesDrawn() const { return framesDrawn_; }
 

@@ -78,8 +78,9 @@ private slots:
     // Opaque, not a transparent grab.
     QCOMPARE(image.pixelColor(5, 5).alpha(), 255);
   }
-  // A draft frame skips the edge smoothing, so its silhouette differs from the finished
-  // frame's; finishedFrame() smooths whatever is on screen, and ending the draft smooths again.
+  // A draft frame is drawn at half size without the edge smoothing, so it differs from the
+  // finished frame; finishedFrame() draws a finished one whatever is on screen, and ending the
+  // draft draws finished frames again.
   void draftFramesSkipTheSmoothing() {
     const QImage finished = viewport_->grabFramebuffer();
     viewport_->setDraft(true);
@@ -88,6 +89,15 @@ private slots:
     QVERIFY(draft != finished);
     // The same body, with rougher edges.
     QVERIFY(std::abs(bodyPixels(draft) - bodyPixels(finished)) < bodyPixels(finished) / 50);
+    // Drawn at half size and scaled up: nothing of the frame before shows at its edges (its
+    // mid-height ring once did, in the top row).
+    for (int x = 0; x < draft.width(); ++x)
+      for (const int y : {0, draft.height() - 1}) {
+        const QColor a = draft.pixelColor(x, y), b = finished.pixelColor(x, y);
+        QVERIFY2(std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) +
+                         std::abs(a.blue() - b.blue()) < 30,
+                 qPrintable(QString("pixel %1, %2").arg(x).arg(y)));
+      }
     QCOMPARE(viewport_->finishedFrame(), finished);
     QVERIFY(viewport_->draft());
     viewport_->setDraft(false);
