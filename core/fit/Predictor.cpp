@@ -241,6 +241,12 @@ struct Predictor::Impl {
   // flange around the hips, far out in the shape space): the furthest sound point on the way
   // back to feature analysis's weights, else feature analysis's, with report saying why.
   State guardStage1(const Call& call, const State& start, State result, StageReport& report) const;
+  // shapeSpaceStage from feature analysis's shape, then guardStage1 on its result.
+  State guardedShapeSpaceStage(const Call& call, const State& featureAnalysisState,
+                               StageReport& report, EnergyWeighting weighting) const {
+    return guardStage1(call, featureAnalysisState,
+                       shapeSpaceStage(call, featureAnalysisState, report, weighting), report);
+  }
   // Stage 2 (§4.2): (1 - lambda) E_m + lambda E_s over the vertices, relinearised s times.
   // When its result fails a plausibility check that its start passes (a fin pulled out to
   // stretch a hull), it runs again with stronger smoothness weights (stage2LambdaSchedule),
@@ -495,10 +501,8 @@ Predictor::Impl::State Predictor::Impl::stage1(const Call& call,
   // Each measurement by its error in mm (EnergyWeighting::PerMeasurement): with the paper's
   // weights stature outweighs a girth by 10^8, and from a feature-analysis start whose girths
   // were 2 mm off stage 1 met the lengths to a micrometre and left the girths 10-40 mm off.
-  State state = guardStage1(call, featureAnalysisState,
-                            shapeSpaceStage(call, featureAnalysisState, result.stage1,
-                                            EnergyWeighting::PerMeasurement),
-                            result.stage1);
+  State state = guardedShapeSpaceStage(call, featureAnalysisState, result.stage1,
+                                       EnergyWeighting::PerMeasurement);
   clock.stop(result.stage1);
   result.stage1.misfit = state.measured.misfit;
   recordOutcomes(state.measured, &MeasurementOutcome::afterStage1, result);
@@ -532,10 +536,8 @@ void Predictor::Impl::retryFromPaperStage1(const Call& call, const State& featur
                                            std::optional<Plausibility>& judged) const {
   StageReport paperStage1, again;
   std::optional<Plausibility> judgedAgain;
-  const State start = guardStage1(
-      call, featureAnalysisState,
-      shapeSpaceStage(call, featureAnalysisState, paperStage1, EnergyWeighting::Paper),
-      paperStage1);
+  const State start =
+      guardedShapeSpaceStage(call, featureAnalysisState, paperStage1, EnergyWeighting::Paper);
   State other = vertexStage(call, start, again, judgedAgain);
   if (again.rejected || !(other.measured.misfit < state.measured.misfit)) return;
   again.iterations += result.stage2.iterations;
@@ -571,10 +573,8 @@ void Predictor::Impl::retryWithoutWeight(const Call& call, const State& featureA
   if (!relaxed.fitting()) return;
   StageReport relaxedStage1, relaxedStage2;
   std::optional<Plausibility> judgedRelaxed;
-  const State start = guardStage1(relaxed, featureAnalysisState,
-                                  shapeSpaceStage(relaxed, featureAnalysisState, relaxedStage1,
-                                                  EnergyWeighting::PerMeasurement),
-                                  relaxedStage1);
+  const State start = guardedShapeSpaceStage(relaxed, featureAnalysisState, relaxedStage1,
+                                              EnergyWeighting::PerMeasurement);
   State other = vertexStage(relaxed, start, relaxedStage2, judgedRelaxed);
   other.measured = call.measure(*other.shape); // the misfit with the weight counted
   if (relaxedStage2.rejected || !(other.measured.misfit < state.measured.misfit)) return;
