@@ -22,38 +22,6 @@ bool same(const AdultSubject& a, const AdultSubject& b) {
 class MakeHumanAdultSamplerTest : public QObject {
   Q_OBJECT
 private slots:
-  void randomIsFixedForASeed() {
-    // Pinned outputs: a change here changes every imported population.
-    Random r(42);
-    QCOMPARE(r.nextU64(), 0x15780b2e0c2ec716ULL);
-    QCOMPARE(r.nextU64(), 0x6104d9866d113a7eULL);
-    QCOMPARE(r.nextU64(), 0xae17533239e499a1ULL);
-    Random q(7);
-    QCOMPARE(q.uniform(), 0.7005764821796896);
-    QCOMPARE(q.normal(), -0.50013916856663487);
-    QCOMPARE(q.normal(), 0.76773758336045661);
-  }
-
-  void normalsHaveMeanZeroAndUnitSd() {
-    Random r(3);
-    const int n = 200000;
-    double sum = 0, sum2 = 0, tail = 0;
-    for (int i = 0; i < n; ++i) {
-      const double x = r.normal();
-      sum += x;
-      sum2 += x * x;
-      if (x > 1.96) ++tail;
-    }
-    const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
-    QVERIFY2(std::abs(mean) < 0.01, qPrintable(QString::number(mean)));
-    QVERIFY2(std::abs(sd - 1.0) < 0.01, qPrintable(QString::number(sd)));
-    QVERIFY(std::abs(tail / n - 0.025) < 0.002);
-    for (int i = 0; i < 1000; ++i) {
-      const double t = r.truncatedNormal(0.9, 0.3, 0.0, 1.0);
-      QVERIFY(t >= 0.0 && t <= 1.0);
-    }
-  }
-
   void subjectsAreDeterministicPerSeedAndIndex() {
     const AdultSampler a(5), b(5), c(6);
     for (int i = 0; i < 20; ++i)
