@@ -1,6 +1,7 @@
 #include "core/fit/Predictor.h"
 
 #include "core/common/ThreadCpuTime.h"
+#include "core/fit/GirthScaling.h"
 #include "core/fit/MassEnergy.h"
 #include "core/fit/MeasurementEnergy.h"
 #include "core/fit/PredictionParameterTable.h"
@@ -264,6 +265,10 @@ struct Predictor::Impl {
   // final shape. judged: out, its plausibility when the guard assessed it.
   State stage2(const Call& call, State state, const State& featureAnalysisState,
                PredictionResult& result, std::optional<Plausibility>& judged) const;
+  // Stage 2 again from stage 1's shape with each given girth's part scaled about its slice to
+  // meet it (scaleGirths); replaces state when that fits the targets better.
+  void retryWithGirthsScaled(const Call& call, const State& stage1State, State& state,
+                             PredictionResult& result, std::optional<Plausibility>& judged) const;
   // Stage 2 again from the paper's stage 1, which meets lengths first; replaces state (and
   // result's stage reports) when that fits the targets better.
   void retryFromPaperStage1(const Call& call, const State& featureAnalysisState, State& state,
@@ -516,7 +521,10 @@ Predictor::Impl::State Predictor::Impl::stage2(const Call& call, State state,
                                                 PredictionResult& result,
                                                 std::optional<Plausibility>& judged) const {
   const StageClock clock;
+  const State stage1State = state;
   state = vertexStage(call, state, result.stage2, judged);
+  if (result.stage2.rejected || !result.stage2.retriedBecause.empty())
+    retryWithGirthsScaled(call, stage1State, state, result, judged);
   if (result.stage2.rejected) retryFromPaperStage1(call, featureAnalysisState, state, result, judged);
   if (result.stage2.rejected && call.weightGiven())
     retryWithoutWeight(call, featureAnalysisState, state, result, judged);
@@ -526,6 +534,40 @@ Predictor::Impl::State Predictor::Impl::stage2(const Call& call, State state,
   call.report(Stage::Stage2, call.parameters.s - 1, result.stage2.iterations,
               result.stage2.finalEnergy, state.shape, true);
   return state;
+}
+
+// Stage 2 meets a girth through its hull's corners, which lie on one line around the body: a
+// hip 40-60 mm short after stage 1 (ANSUR men on a small model) came out as a ridge along that
+// line at lambda 0.1 and 0.5, and 20 mm short at 0.9. From a body whose girths' parts were
+// widened about their slices first, stage 2 has a few mm left to meet.
+void Predictor::Impl::retryWithGirthsScaled(const Call& call, const State& stage1State,
+                                            State& state, PredictionResult& result,
+                                            std::optional<Plausibility>& judged) const {
+  std::vector<std::pair<int, double>> girths;
+  for (std::size_t g = 0; g < call.given.size(); ++g)
+    if (call.definition(call.given[g]).kind() == MeasurementKind::Circumference)
+      girths.emplace_back(call.given[g], call.givenValues[g]);
+  if (girths.empty() || !judge) return;
+  State start{stage1State.z, nullptr, {}};
+  start.shape = std::make_shared<const Vertices>(scaleGirths(
+      *stage1State.shape, model->faces, model->measurementSet, measurer, topology, girths));
+  start.measured = call.measure(*start.shape);
+  if (!start.measured.sound()) return;
+  const std::vector<std::string> broke = newFailures(assess(start), assess(stage1State));
+  if (!broke.empty()) return;
+  StageReport again;
+  std::optional<Plausibility> judgedAgain;
+  State other = vertexStage(call, start, again, judgedAgain);
+  if (again.rejected || !(other.measured.misfit < state.measured.misfit)) return;
+  again.iterations += result.stage2.iterations;
+  again.retriedBecause = "from stage 1's shape: " +
+                         (result.stage2.rejected ? result.stage2.rejectedBecause
+                                                 : result.stage2.retriedBecause) +
+                         "; started again with the girths' parts scaled about their slices" +
+                         (again.retriedBecause.empty() ? "" : "; " + again.retriedBecause);
+  result.stage2 = again;
+  state = std::move(other);
+  judged = std::move(judgedAgain);
 }
 
 // Stage 2 meets a girth by moving a band of vertices, a straight length only by moving its two
