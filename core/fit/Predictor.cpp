@@ -1,6 +1,7 @@
 #include "core/fit/Predictor.h"
 
 #include "core/common/ThreadCpuTime.h"
+#include "core/fit/FoldRepair.h"
 #include "core/fit/GirthScaling.h"
 #include "core/fit/MassEnergy.h"
 #include "core/fit/MeasurementEnergy.h"
@@ -384,6 +385,24 @@ Predictor::Impl::State Predictor::Impl::guardStage1(const Call& call, const Stat
   const Plausibility before = assess(start);
   std::vector<std::string> broke = newFailures(body, before);
   if (broke.empty()) return result;
+  // A fold is local: spread out the step where it folded the surface (FoldRepair.h), and keep
+  // the rest of it.
+  if (body.selfIntersections > 0) {
+    auto repaired = std::make_shared<Vertices>(*result.shape);
+    if (repairFolds(*start.shape, *repaired, model->faces, topology)) {
+      State unfolded{result.z, std::move(repaired), {}};
+      unfolded.measured = call.measure(*unfolded.shape);
+      // Wholly plausible, not only no worse than its start: where feature analysis's body
+      // already bent too sharply somewhere, part of the step had mended that (23 ANSUR men
+      // on the spot check's model came out with fins when this asked for less).
+      if (unfolded.measured.sound() && unfolded.measured.misfit <= start.measured.misfit &&
+          assess(unfolded).plausible()) {
+        report.retriedBecause = "its own result broke the body (" + joined(broke) +
+                                "); the step was spread out where it folded the surface";
+        return unfolded;
+      }
+    }
+  }
   // From the longest step back: stage 2 meets what stage 1 leaves, and a half step left a
   // woman's waist 22 mm off, further than stage 2 could go without pulling a fin.
   for (const double t : {0.75, 0.5, 0.25}) {
