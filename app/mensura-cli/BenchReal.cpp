@@ -35,14 +35,6 @@ namespace {
 const std::vector<std::string> fourMeasurements{"stature", "chest_circumference",
                                                 "waist_circumference", "buttock_circumference"};
 
-// The limits of a "broken" body: a girth more than 10 mm off, a weight more than 1 %, any other
-// measurement more than 1 mm.
-double brokenLimit(const MeasurementDefinition& m, double target) {
-  if (m.isMass()) return 0.01 * target;
-  return m.kind() == MeasurementKind::Circumference || m.kind() == MeasurementKind::Composite ? 10.0
-                                                                                                : 1.0;
-}
-
 struct Case {
   std::string name;  // "FILE row N (subjectid)" or "sweep: male waist_circumference -3 SD"
   const Model* model = nullptr;
@@ -71,7 +63,7 @@ Outcome run(const Case& c, const PredictionParameters& parameters) {
     if (!c.targets[i]) continue;
     const double e = std::abs(r.measurements[i].achieved - *c.targets[i]);
     o.errors.emplace_back(int(i), e);
-    const double relative = e / brokenLimit(ms[i], *c.targets[i]);
+    const double relative = e / missLimit(ms[i], *c.targets[i]);
     if (relative > o.worstError) {
       char text[160];
       std::snprintf(text, sizeof text, "%s %.2f %s", ms[i].name.c_str(), e,

@@ -125,6 +125,15 @@ struct Call {
     return model.measurementSet.measurements[std::size_t(i)];
   }
 
+  // Whether `m` misses a given target by more than its limit (missLimit).
+  bool misses(const Measured& m) const {
+    for (std::size_t g = 0; g < given.size(); ++g) {
+      const MeasurementDefinition& d = definition(given[g]);
+      if (std::abs(m.values(given[g]) - givenValues[g]) > missLimit(d, givenValues[g])) return true;
+    }
+    return false;
+  }
+
   bool weightGiven() const {
     return std::any_of(given.begin(), given.end(), [&](int i) { return definition(i).isMass(); });
   }
@@ -230,6 +239,19 @@ struct Predictor::Impl {
                  : Plausibility{};
   }
 
+  // Whether a retry's body replaces the current one: it fits the targets better and fails no
+  // check the current body passes (each retry is judged against its own start, and a start
+  // that already bent too sharply let a sharper fin through). *judged: the plausibility of
+  // each where already known.
+  bool better(const State& candidate, const std::optional<Plausibility>& candidateJudged,
+              const State& current, const std::optional<Plausibility>& currentJudged) const {
+    if (!(candidate.measured.misfit < current.measured.misfit)) return false;
+    if (!judge) return true;
+    return newFailures(candidateJudged ? *candidateJudged : assess(candidate),
+                       currentJudged ? *currentJudged : assess(current))
+        .empty();
+  }
+
   PredictionResult predict(const Targets& targets, const PredictionParameters& parameters,
                            const ProgressCallback& progress,
                            const CancellationToken& cancel) const;
@@ -266,12 +288,20 @@ struct Predictor::Impl {
   // final shape. judged: out, its plausibility when the guard assessed it.
   State stage2(const Call& call, State state, const State& featureAnalysisState,
                PredictionResult& result, std::optional<Plausibility>& judged) const;
-  // Stage 2 again from stage 1's shape with each given girth's part scaled about its slice to
-  // meet it (scaleGirths); replaces state when that fits the targets better.
+  // Stage 2 from `start` with each given girth's part first scaled about its slice to meet it
+  // (scaleGirths); nullopt when that breaks the body (a girth's loop, or a check `start`
+  // passes). report: out, rejected where every weight breaks the scaled body, which is then
+  // returned; judged: out, as vertexStage's.
+  std::optional<State> girthScaledStage2(const Call& call, const State& start, StageReport& report,
+                                         std::optional<Plausibility>& judged) const;
+  // girthScaledStage2 from stage 1's shape; replaces state when that fits the targets better.
+  // lastResort: out, the scaled body where stage 2 broke it at every weight.
   void retryWithGirthsScaled(const Call& call, const State& stage1State, State& state,
-                             PredictionResult& result, std::optional<Plausibility>& judged) const;
-  // Stage 2 again from the paper's stage 1, which meets lengths first; replaces state (and
-  // result's stage reports) when that fits the targets better.
+                             PredictionResult& result, std::optional<Plausibility>& judged,
+                             std::optional<State>& lastResort) const;
+  // Stage 2 again from the paper's stage 1, which meets lengths first, its girths scaled
+  // (girthScaledStage2) where that holds; replaces state (and result's stage reports) when that
+  // fits the targets better.
   void retryFromPaperStage1(const Call& call, const State& featureAnalysisState, State& state,
                             PredictionResult& result, std::optional<Plausibility>& judged) const;
   // Both stages again without the given weight; replaces state when that fits every target,
@@ -542,11 +572,28 @@ Predictor::Impl::State Predictor::Impl::stage2(const Call& call, State state,
   const StageClock clock;
   const State stage1State = state;
   state = vertexStage(call, state, result.stage2, judged);
-  if (result.stage2.rejected || !result.stage2.retriedBecause.empty())
-    retryWithGirthsScaled(call, stage1State, state, result, judged);
-  if (result.stage2.rejected) retryFromPaperStage1(call, featureAnalysisState, state, result, judged);
-  if (result.stage2.rejected && call.weightGiven())
+  // Only where the first weight broke the body: elsewhere the retries would cost the designer
+  // a stage 2 or two for nothing.
+  const bool struggled = result.stage2.rejected || !result.stage2.retriedBecause.empty();
+  std::optional<State> scaledStage1;
+  if (struggled) retryWithGirthsScaled(call, stage1State, state, result, judged, scaledStage1);
+  const auto stillMissing = [&] {
+    return result.stage2.rejected || (struggled && call.misses(state.measured));
+  };
+  if (stillMissing()) retryFromPaperStage1(call, featureAnalysisState, state, result, judged);
+  if (stillMissing() && call.weightGiven())
     retryWithoutWeight(call, featureAnalysisState, state, result, judged);
+  // Where every retry broke the body, stage 1's body with its girths scaled beats stage 1's
+  // own if it fits the targets better (a heavy man's hip 92 mm short on a small model).
+  if (result.stage2.rejected && scaledStage1 && better(*scaledStage1, {}, state, judged)) {
+    result.stage2.rejected = false;
+    result.stage2.retriedBecause = result.stage2.rejectedBecause +
+                                   "; every retry broke the body too, and stage 1's shape with "
+                                   "its girths' parts scaled stands";
+    result.stage2.rejectedBecause.clear();
+    state = std::move(*scaledStage1);
+    judged = assess(state);
+  }
   clock.stop(result.stage2);
   result.stage2.misfit = state.measured.misfit;
   recordOutcomes(state.measured, &MeasurementOutcome::achieved, result);
@@ -555,37 +602,50 @@ Predictor::Impl::State Predictor::Impl::stage2(const Call& call, State state,
   return state;
 }
 
+std::optional<Predictor::Impl::State>
+Predictor::Impl::girthScaledStage2(const Call& call, const State& start, StageReport& report,
+                                   std::optional<Plausibility>& judged) const {
+  std::vector<std::pair<int, double>> girths;
+  for (std::size_t g = 0; g < call.given.size(); ++g)
+    if (call.definition(call.given[g]).kind() == MeasurementKind::Circumference)
+      girths.emplace_back(call.given[g], call.givenValues[g]);
+  if (girths.empty() || !judge) return std::nullopt;
+  State scaled{start.z, nullptr, {}};
+  scaled.shape = std::make_shared<const Vertices>(scaleGirths(
+      *start.shape, model->faces, model->measurementSet, measurer, topology, girths));
+  scaled.measured = call.measure(*scaled.shape);
+  if (!scaled.measured.sound() || !newFailures(assess(scaled), assess(start)).empty())
+    return std::nullopt;
+  State out = vertexStage(call, scaled, report, judged);
+  report.retriedBecause = "the girths' parts scaled about their slices first" +
+                          (report.retriedBecause.empty() ? "" : "; " + report.retriedBecause);
+  return out; // when rejected, the scaled body itself
+}
+
 // Stage 2 meets a girth through its hull's corners, which lie on one line around the body: a
 // hip 40-60 mm short after stage 1 (ANSUR men on a small model) came out as a ridge along that
 // line at lambda 0.1 and 0.5, and 20 mm short at 0.9. From a body whose girths' parts were
 // widened about their slices first, stage 2 has a few mm left to meet.
 void Predictor::Impl::retryWithGirthsScaled(const Call& call, const State& stage1State,
                                             State& state, PredictionResult& result,
-                                            std::optional<Plausibility>& judged) const {
-  std::vector<std::pair<int, double>> girths;
-  for (std::size_t g = 0; g < call.given.size(); ++g)
-    if (call.definition(call.given[g]).kind() == MeasurementKind::Circumference)
-      girths.emplace_back(call.given[g], call.givenValues[g]);
-  if (girths.empty() || !judge) return;
-  State start{stage1State.z, nullptr, {}};
-  start.shape = std::make_shared<const Vertices>(scaleGirths(
-      *stage1State.shape, model->faces, model->measurementSet, measurer, topology, girths));
-  start.measured = call.measure(*start.shape);
-  if (!start.measured.sound()) return;
-  const std::vector<std::string> broke = newFailures(assess(start), assess(stage1State));
-  if (!broke.empty()) return;
+                                            std::optional<Plausibility>& judged,
+                                            std::optional<State>& lastResort) const {
   StageReport again;
   std::optional<Plausibility> judgedAgain;
-  State other = vertexStage(call, start, again, judgedAgain);
-  if (again.rejected || !(other.measured.misfit < state.measured.misfit)) return;
+  std::optional<State> other = girthScaledStage2(call, stage1State, again, judgedAgain);
+  if (!other) return;
+  if (again.rejected) {
+    lastResort = std::move(*other);
+    return;
+  }
+  if (!better(*other, judgedAgain, state, judged)) return;
   again.iterations += result.stage2.iterations;
   again.retriedBecause = "from stage 1's shape: " +
                          (result.stage2.rejected ? result.stage2.rejectedBecause
                                                  : result.stage2.retriedBecause) +
-                         "; started again with the girths' parts scaled about their slices" +
-                         (again.retriedBecause.empty() ? "" : "; " + again.retriedBecause);
+                         "; started again with " + again.retriedBecause;
   result.stage2 = again;
-  state = std::move(other);
+  state = std::move(*other);
   judged = std::move(judgedAgain);
 }
 
@@ -599,10 +659,14 @@ void Predictor::Impl::retryFromPaperStage1(const Call& call, const State& featur
   std::optional<Plausibility> judgedAgain;
   const State start =
       guardedShapeSpaceStage(call, featureAnalysisState, paperStage1, EnergyWeighting::Paper);
-  State other = vertexStage(call, start, again, judgedAgain);
-  if (again.rejected || !(other.measured.misfit < state.measured.misfit)) return;
+  std::optional<State> scaled = girthScaledStage2(call, start, again, judgedAgain);
+  State other = scaled ? std::move(*scaled) : vertexStage(call, start, again, judgedAgain);
+  if (again.rejected || !better(other, judgedAgain, state, judged)) return;
   again.iterations += result.stage2.iterations;
-  again.retriedBecause = "from stage 1's shape: " + result.stage2.rejectedBecause +
+  again.retriedBecause = "from stage 1's shape: " +
+                         (result.stage2.rejected ? result.stage2.rejectedBecause
+                                                 : result.stage2.retriedBecause +
+                                                       "; a target was still missed") +
                          "; started again from the paper's stage 1" +
                          (again.retriedBecause.empty() ? "" : "; " + again.retriedBecause);
   result.stage2 = again;
@@ -638,9 +702,11 @@ void Predictor::Impl::retryWithoutWeight(const Call& call, const State& featureA
                                               EnergyWeighting::PerMeasurement);
   State other = vertexStage(relaxed, start, relaxedStage2, judgedRelaxed);
   other.measured = call.measure(*other.shape); // the misfit with the weight counted
-  if (relaxedStage2.rejected || !(other.measured.misfit < state.measured.misfit)) return;
+  if (relaxedStage2.rejected || !better(other, judgedRelaxed, state, judged)) return;
   relaxedStage2.iterations += result.stage2.iterations;
-  relaxedStage2.retriedBecause = "with the weight: " + result.stage2.rejectedBecause +
+  relaxedStage2.retriedBecause = "with the weight: " +
+                                 (result.stage2.rejected ? result.stage2.rejectedBecause
+                                                         : "a target was still missed") +
                                  "; the lengths and girths fitted without the weight, which yields";
   result.stage2 = relaxedStage2;
   result.stage1.iterations += relaxedStage1.iterations;

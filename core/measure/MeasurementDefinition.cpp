@@ -36,6 +36,12 @@ int MeasurementSet::otherSideOf(int index) const {
   return -1;
 }
 
+double missLimit(const MeasurementDefinition& measurement, double target) {
+  if (measurement.isMass()) return 0.01 * target;
+  const MeasurementKind kind = measurement.kind();
+  return kind == MeasurementKind::Circumference || kind == MeasurementKind::Composite ? 10.0 : 1.0;
+}
+
 double lengthEquivalent(const MeasurementDefinition& measurement, double value) {
   if (const auto* m = std::get_if<MassDefinition>(&measurement.shape))
     return std::cbrt(std::max(value, 0.0) / m->kilogramsPerCubicMillimetre());

@@ -78,6 +78,10 @@ struct MeasurementDefinition {
 // as a third of 1 % of that side (about 1.4 mm for 70 kg), as it does when a body grows evenly.
 double lengthEquivalent(const MeasurementDefinition& measurement, double value);
 
+// The error beyond which a body misses its target: 10 mm for a girth (circumference or
+// composite), 1 % for a weight, 1 mm for any other length. The real-people goals' "broken".
+double missLimit(const MeasurementDefinition& measurement, double target);
+
 struct BodyPart {
   std::string name;
   std::vector<int> faces; // triangle indices of the part, sorted, unique
