@@ -284,8 +284,9 @@ struct Predictor::Impl {
   // The pipeline's stages 1 and 2 as predict() runs them, writing what they did into result.
   // Stage 1 weighs each measurement by its error in mm, guarded; returns its shape.
   State stage1(const Call& call, const State& featureAnalysisState, PredictionResult& result) const;
-  // Stage 2 from stage 1's shape, with its two retries below when it is rejected; returns the
-  // final shape. judged: out, its plausibility when the guard assessed it.
+  // Stage 2 from stage 1's shape, with the retries below where its first weight broke the body
+  // (girths scaled, the paper's stage 1, without the weight); returns the final shape. judged:
+  // out, its plausibility when the guard assessed it.
   State stage2(const Call& call, State state, const State& featureAnalysisState,
                PredictionResult& result, std::optional<Plausibility>& judged) const;
   // Stage 2 from `start` with each given girth's part first scaled about its slice to meet it
