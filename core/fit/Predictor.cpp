@@ -11,6 +11,7 @@
 #include "core/fit/SmoothnessSolver.h"
 #include "core/fit/VertexFit.h"
 #include "core/measure/Measurer.h"
+#include "core/mesh/MeshIntersections.h"
 #include "core/mesh/MeshTopology.h"
 #include "core/model/FeatureAnalysis.h"
 #include "core/model/FeatureAnalysisShape.h"
@@ -257,6 +258,11 @@ struct Predictor::Impl {
                            const CancellationToken& cancel) const;
   // Feature analysis (paper §3.3): infer the unset measurements, W = B P, clamp at l.
   State featureAnalysis(const Call& call, PredictionResult& result) const;
+  // Far from the mean, feature analysis's own shape can fold (on a small model the skull into
+  // the nape, a heavy thigh into the hanging hand), and every stage after it is judged against
+  // that start, so none mends it: its step from the mean body is spread out there
+  // (repairFolds), if that breaks nothing. state: in/out. Stage 1 starts from the result.
+  void unfoldFeatureAnalysis(const Call& call, State& state) const;
   // Stage 1 (§4.1): E_m over the normalised weights, relinearised s times, within |z| <= l.
   // weighting: in, PerMeasurement (each measurement by its error in mm) or the paper's.
   State shapeSpaceStage(const Call& call, const State& start, StageReport& report,
@@ -358,6 +364,24 @@ Predictor::Impl::State Predictor::Impl::featureAnalysis(const Call& call,
     o.inferredSd = inferred.sd(i);
   }
   return state;
+}
+
+void Predictor::Impl::unfoldFeatureAnalysis(const Call& call, State& state) const {
+  const Model& m = *model;
+  Vertices mean(m.vertexCount(), 3);
+  asShapeVector(mean) = m.shapeSpace.mean;
+  auto repaired = std::make_shared<Vertices>(*state.shape);
+  if (intersectingTriangles(*repaired, m.faces, {}, 1).empty() ||
+      !repairFolds(mean, *repaired, m.faces, topology))
+    return;
+  Measured measured = call.measure(*repaired);
+  State unfolded{state.z, std::move(repaired), std::move(measured)};
+  // No worse in any check, and no sharper where it was too sharp already (mending a fold under
+  // the ear bent two men's necks from 2.2 to 3.0 times the training bodies').
+  const Plausibility before = assess(state), after = assess(unfolded);
+  if (unfolded.measured.sound() && newFailures(after, before).empty() &&
+      after.finRatio <= std::max(before.finRatio, PlausibilityJudge::kFinRatio))
+    state = std::move(unfolded);
 }
 
 Predictor::Impl::State Predictor::Impl::shapeSpaceStage(const Call& call, const State& start,
@@ -759,9 +783,21 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
   recordOutcomes(state.measured, &MeasurementOutcome::afterStage1, result);
   call.report(Stage::FeatureAnalysis, 0, 0, 0.0, state.shape, true);
 
+  // After the report above, so that the designer draws feature analysis's shape at once; its
+  // time counts as stage 1's.
+  StageReport unfolding;
+  if (parameters.method != Method::FeatureAnalysis && call.fitting() && judge &&
+      parameters.stage2Guard) {
+    const StageClock unfoldClock;
+    unfoldFeatureAnalysis(call, state);
+    unfoldClock.stop(unfolding);
+  }
   const State featureAnalysisState = state;
-  if (parameters.method != Method::FeatureAnalysis && call.fitting())
+  if (parameters.method != Method::FeatureAnalysis && call.fitting()) {
     state = stage1(call, featureAnalysisState, result);
+    result.stage1.milliseconds += unfolding.milliseconds;
+    result.stage1.cpuMilliseconds += unfolding.cpuMilliseconds;
+  }
   result.stage1Vertices = *state.shape;
 
   std::optional<Plausibility> judged; // the final shape's, if stage 2 judged it already

@@ -7,6 +7,8 @@
 //   - women row 70: stage 1 folded the skull into the nape; part of its step left stature 29 mm.
 //   - men row 336: stage 2 pulled a fin at the hip and stopped 22 mm short of the buttock girth.
 //   - men row 1397: from stage 1 every weight broke the body; the buttock stayed 15 mm short.
+//   - men row 20: feature analysis put a thigh into the hanging hand (79 triangle pairs), and
+//     every stage after kept it.
 #include "tests/app/CliRun.h"
 
 #include <QFile>
@@ -75,6 +77,7 @@ private slots:
     QVERIFY(!model.isEmpty());
     checkRow(model, "male", 336);
     checkRow(model, "male", 1397);
+    checkRow(model, "male", 20);
   }
 };
 
