@@ -1,5 +1,6 @@
 #include "core/fit/FoldRepair.h"
 
+#include "core/fit/SmoothnessEnergy.h"
 #include "core/mesh/MeshIntersections.h"
 
 #include <Eigen/SparseCholesky>
@@ -10,20 +11,6 @@
 namespace mensura {
 
 namespace {
-
-Eigen::SparseMatrix<double> uniformLaplacian(const MeshTopology& topology) {
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int e = 0; e < topology.edgeCount(); ++e) {
-    const auto [a, b] = topology.edge(e);
-    entries.emplace_back(a, b, -1.0);
-    entries.emplace_back(b, a, -1.0);
-    entries.emplace_back(a, a, 1.0);
-    entries.emplace_back(b, b, 1.0);
-  }
-  Eigen::SparseMatrix<double> l(topology.vertexCount(), topology.vertexCount());
-  l.setFromTriplets(entries.begin(), entries.end());
-  return l;
-}
 
 // Ring distance (0 at the corners of `faces`) of every vertex within `rings`, else -1.
 std::vector<int> ringsAround(const std::vector<std::array<int, 2>>& pairs, const Faces& faces,
@@ -56,7 +43,7 @@ bool repairFolds(const Vertices& before, Vertices& after, const Faces& faces,
                  const MeshTopology& topology) {
   const auto pairs = intersectingTriangles(after, faces, {}, 1000);
   if (pairs.empty()) return true;
-  const Eigen::SparseMatrix<double> l = uniformLaplacian(topology);
+  const Eigen::SparseMatrix<double> l = SmoothnessEnergy(topology).laplacian();
   const Eigen::SparseMatrix<double> bilaplacian = l * l;
   const Vertices step = after - before;
   for (const int rings : {4, 8, 16}) {

@@ -11,7 +11,6 @@
 #include "core/fit/SmoothnessSolver.h"
 #include "core/fit/VertexFit.h"
 #include "core/measure/Measurer.h"
-#include "core/mesh/MeshIntersections.h"
 #include "core/mesh/MeshTopology.h"
 #include "core/model/FeatureAnalysis.h"
 #include "core/model/FeatureAnalysisShape.h"
@@ -371,9 +370,8 @@ void Predictor::Impl::unfoldFeatureAnalysis(const Call& call, State& state) cons
   Vertices mean(m.vertexCount(), 3);
   asShapeVector(mean) = m.shapeSpace.mean;
   auto repaired = std::make_shared<Vertices>(*state.shape);
-  if (intersectingTriangles(*repaired, m.faces, {}, 1).empty() ||
-      !repairFolds(mean, *repaired, m.faces, topology))
-    return;
+  // Unchanged where nothing intersects: repairFolds' own test is the only one.
+  if (!repairFolds(mean, *repaired, m.faces, topology) || *repaired == *state.shape) return;
   Measured measured = call.measure(*repaired);
   State unfolded{state.z, std::move(repaired), std::move(measured)};
   // No worse in any check, and no sharper where it was too sharp already (mending a fold under
