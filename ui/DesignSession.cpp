@@ -290,8 +290,9 @@ void DesignSession::setUnit(LengthUnit unit) {
 
 void DesignSession::requestPrediction() {
   if (!hasModel()) return;
+  const qint64 asked = clock_.elapsed(); // before request(), which draws feature analysis
   latestRequest_ = worker_.request(targets_, parameters_);
-  requestTimes_[latestRequest_] = clock_.elapsed();
+  requestTimes_[latestRequest_] = asked;
   // Keep the bookkeeping small during long drags.
   while (requestTimes_.size() > 256)
     requestTimes_.erase(requestTimes_.begin());

@@ -37,15 +37,40 @@ void PredictionWorker::setModel(std::shared_ptr<const Predictor> predictor) {
 
 quint64 PredictionWorker::request(const Targets& targets, const PredictionParameters& parameters) {
   quint64 id;
+  std::shared_ptr<const Predictor> predictor;
   {
     const std::lock_guard lock(mutex_);
     id = nextId_++;
     ++counters_.requested;
-    queued_ = Job{id, targets, parameters, predictor_};
+    predictor = predictor_;
+  }
+  // Before the job is queued: its shape reaches the receivers before any of the thread's.
+  const bool reported = reportFeatureAnalysis(id, predictor.get(), targets, parameters);
+  {
+    const std::lock_guard lock(mutex_);
+    queued_ = Job{id, targets, parameters, std::move(predictor), reported};
     if (running_) running_->cancel();
   }
   wake_.notify_all();
   return id;
+}
+
+bool PredictionWorker::reportFeatureAnalysis(quint64 id, const Predictor* predictor,
+                                             const Targets& targets,
+                                             const PredictionParameters& parameters) {
+  if (!predictor) return false;
+  std::shared_ptr<const Vertices> shape;
+  try {
+    shape = std::make_shared<const Vertices>(predictor->featureAnalysis(targets, parameters));
+  } catch (const std::exception&) {
+    return false; // the job reports the failure
+  }
+  // Queued, as the thread's reports are: it reaches the receivers once the caller has returned,
+  // and before the window repaints the widgets that the request changed.
+  QMetaObject::invokeMethod(
+      this, [this, id, shape] { emit shapeReady(id, Stage::FeatureAnalysis, true, shape); },
+      Qt::QueuedConnection);
+  return true;
 }
 
 void PredictionWorker::cancelAll() {
@@ -102,6 +127,7 @@ void PredictionWorker::execute(const Job& job, const CancellationToken& token) {
     const ProgressCallback progress = [&](const Progress& p) {
       token.throwIfCancelled();
       if (!p.vertices || p.vertices.get() == lastSent) return;
+      if (job.featureAnalysisReported && p.stage == Stage::FeatureAnalysis) return;
       const Clock::time_point now = Clock::now();
       if (!p.stageFinished && now - lastShape < shapeInterval) return;
       lastShape = now;

@@ -1,10 +1,11 @@
 #pragma once
 // Predictions off the GUI thread. One background thread runs one job at a time; request()
-// never blocks. While a slider is dragged requests coalesce: a request replaces the one waiting
+// never waits for it (it computes feature analysis alone, about a millisecond). While a slider is dragged requests coalesce: a request replaces the one waiting
 // (the latest value wins) and cancels the running job through its CancellationSource, so the
 // thread always moves on to the newest targets. Shapes are reported as the stages produce them
-// (feature analysis at once, then stage 1 and stage 2, with intermediate shapes at most every
-// `shapeInterval`), then the result, which carries the final shape's linearisations.
+// (feature analysis at once, computed by request() itself, then stage 1 and stage 2, with
+// intermediate shapes at most every `shapeInterval`), then the result, which carries the final
+// shape's linearisations.
 // A failure is reported as a message; nothing thrown in the thread escapes it.
 
 #include "core/common/Cancellation.h"
@@ -66,7 +67,13 @@ private:
     Targets targets;
     PredictionParameters parameters;
     std::shared_ptr<const Predictor> predictor;
+    bool featureAnalysisReported = false; // by request(), on the caller's thread
   };
+  // Feature analysis takes about a millisecond: request() computes it on the caller's thread,
+  // so that the body follows a slider without waiting for the thread's turn. Returns whether
+  // it was reported.
+  bool reportFeatureAnalysis(quint64 id, const Predictor* predictor, const Targets& targets,
+                             const PredictionParameters& parameters);
   void run();
   void execute(const Job& job, const CancellationToken& token);
 

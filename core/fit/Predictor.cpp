@@ -252,9 +252,15 @@ struct Predictor::Impl {
         .empty();
   }
 
+  // Checks the targets and parameters (throws std::invalid_argument), moves targets that
+  // cannot close a triangle (into result.adjustedTargets) and sets the call up.
+  Call begin(const Targets& targets, const PredictionParameters& parameters,
+             const ProgressCallback& progress, const CancellationToken& cancel,
+             PredictionResult& result) const;
   PredictionResult predict(const Targets& targets, const PredictionParameters& parameters,
                            const ProgressCallback& progress,
                            const CancellationToken& cancel) const;
+  Vertices featureAnalysisOnly(const Targets& targets, const PredictionParameters& parameters) const;
   // Feature analysis (paper §3.3): infer the unset measurements, W = B P, clamp at l.
   State featureAnalysis(const Call& call, PredictionResult& result) const;
   // Far from the mean, feature analysis's own shape can fold (on a small model the skull into
@@ -739,10 +745,9 @@ void Predictor::Impl::retryWithoutWeight(const Call& call, const State& featureA
   judged = std::move(judgedRelaxed);
 }
 
-PredictionResult Predictor::Impl::predict(const Targets& targets,
-                                          const PredictionParameters& parameters,
-                                          const ProgressCallback& progress,
-                                          const CancellationToken& cancel) const {
+Call Predictor::Impl::begin(const Targets& targets, const PredictionParameters& parameters,
+                            const ProgressCallback& progress, const CancellationToken& cancel,
+                            PredictionResult& result) const {
   const Model& m = *model;
   const int count = m.measurementCount();
   if (static_cast<int>(targets.size()) != count)
@@ -754,7 +759,6 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
     if (const auto& t = targets[i]; t && (!std::isfinite(*t) || *t <= 0.0))
       throw std::invalid_argument("predict: the target of '" + m.measurementSet.measurements[i].name +
                                   "' must be a positive number");
-  PredictionResult result;
   Targets fitted = targets;
   result.adjustedTargets = fitTargetsToTriangles(m, triangles, fitted);
   Call call{m, measurer, parameters, progress, cancel, {}, {}, {}};
@@ -770,7 +774,24 @@ PredictionResult Predictor::Impl::predict(const Targets& targets,
 
   result.method = parameters.method;
   result.measurements.resize(std::size_t(count));
+  return call;
+}
 
+Vertices Predictor::Impl::featureAnalysisOnly(const Targets& targets,
+                                              const PredictionParameters& parameters) const {
+  PredictionResult result;
+  const ProgressCallback none;
+  const CancellationToken never;
+  return *featureAnalysis(begin(targets, parameters, none, never, result), result).shape;
+}
+
+PredictionResult Predictor::Impl::predict(const Targets& targets,
+                                          const PredictionParameters& parameters,
+                                          const ProgressCallback& progress,
+                                          const CancellationToken& cancel) const {
+  const Model& m = *model;
+  PredictionResult result;
+  const Call call = begin(targets, parameters, progress, cancel, result);
   cancel.throwIfCancelled();
   StageClock clock;
   State state = featureAnalysis(call, result);
@@ -831,6 +852,11 @@ PredictionResult Predictor::predict(const Targets& targets, const PredictionPara
                                     const ProgressCallback& progress,
                                     const CancellationToken& cancel) const {
   return impl_->predict(targets, parameters, progress, cancel);
+}
+
+Vertices Predictor::featureAnalysis(const Targets& targets,
+                                    const PredictionParameters& parameters) const {
+  return impl_->featureAnalysisOnly(targets, parameters);
 }
 
 PredictionResult predictOnce(std::shared_ptr<const Model> model, const Targets& targets,

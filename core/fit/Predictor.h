@@ -33,6 +33,12 @@ public:
                            const ProgressCallback& progress = {},
                            const CancellationToken& cancel = {}) const;
 
+  // The body of feature analysis alone: the first shape predict() reports, in about a
+  // millisecond, without predict()'s plausibility report. A designer shows it at once while
+  // predict() refines it on another thread. Throws as predict() does.
+  Vertices featureAnalysis(const Targets& targets,
+                           const PredictionParameters& parameters = {}) const;
+
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -57,10 +57,42 @@ private slots:
     // The result carries the final shape's linearisations, which the overlays draw.
     QCOMPARE(int(output->result.linearisations.size()), fixture().model->measurementCount());
     QCOMPARE(output->result.linearisations[std::size_t(waist())].value, measured);
-    // The feature-analysis shape came first, before the refinement.
+    // Feature analysis's shape was reported once (request() posted it: the loop may not have
+    // run yet), and the refinement's after it.
+    QCoreApplication::processEvents();
     QVERIFY(shapes.count() >= 2);
-    QCOMPARE(shapes.at(0).at(1).value<Stage>(), Stage::FeatureAnalysis);
-    QVERIFY(shapes.at(0).at(2).toBool());
+    int featureAnalysisShapes = 0;
+    for (const QList<QVariant>& shape : shapes)
+      featureAnalysisShapes += shape.at(1).value<Stage>() == Stage::FeatureAnalysis;
+    QCOMPARE(featureAnalysisShapes, 1);
+  }
+
+  void featureAnalysisReachesTheReceiverFirst() {
+    PredictionWorker worker;
+    worker.setModel(fixture().predictor);
+    // As the designer receives them: queued, in the receiver's thread.
+    QObject receiver;
+    std::vector<std::pair<Stage, std::shared_ptr<const Vertices>>> received;
+    connect(&worker, &PredictionWorker::shapeReady, &receiver,
+            [&](quint64, Stage stage, bool, std::shared_ptr<const Vertices> v) {
+              received.emplace_back(stage, std::move(v));
+            });
+    QSignalSpy finished(&worker, &PredictionWorker::finished);
+    const Targets targets = waistTarget(fixture().model->measurementStatistics.mean(waist()) * 1.1);
+    worker.request(targets, {});
+    // Computed in request(): it arrives with the first events processed, whatever the thread does.
+    QCoreApplication::processEvents();
+    QVERIFY(!received.empty());
+    QCOMPARE(received.front().first, Stage::FeatureAnalysis);
+    QVERIFY(*received.front().second == fixture().predictor->featureAnalysis(targets));
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() > 0, 20000);
+    QCoreApplication::processEvents();
+    const auto output = finished.at(0).at(0).value<std::shared_ptr<const PredictionOutput>>();
+    QVERIFY(*received.front().second == output->result.featureAnalysisVertices);
+    QVERIFY(std::count_if(received.begin(), received.end(), [](const auto& r) {
+              return r.first == Stage::FeatureAnalysis;
+            }) == 1);
+    QCOMPARE(received.back().first, Stage::Stage2);
   }
 
   void rapidRequestsCoalesce() {
@@ -79,7 +111,9 @@ private slots:
     const PredictionWorker::Counters c = worker.counters();
     QCOMPARE(c.requested, 50);
     QVERIFY2(c.completed <= 3, qPrintable(QString("%1 predictions completed").arg(c.completed)));
-    QVERIFY(c.started <= 4);
+    // Each request computes feature analysis first, so the thread may start several jobs
+    // meanwhile: every one it started was cancelled or completed.
+    QCOMPARE(c.started, c.completed + c.cancelled);
     QVERIFY(finished.count() >= 1);
     const auto output = finished.last().at(0).value<std::shared_ptr<const PredictionOutput>>();
     QCOMPARE(output->id, last);
@@ -93,10 +127,13 @@ private slots:
     QSignalSpy cancelled(&worker, &PredictionWorker::cancelled);
     QSignalSpy finished(&worker, &PredictionWorker::finished);
     QSignalSpy failed(&worker, &PredictionWorker::failed);
-    // Cancel as soon as the feature-analysis shape is out, from the worker thread itself, so the
-    // job is certainly still running (stages 1 and 2 are to come).
+    // Cancel at the thread's first shape (stage 1's), from the worker thread itself, so the job
+    // is certainly still running (stage 2 is to come). Feature analysis's comes from request().
     connect(
-        &worker, &PredictionWorker::shapeReady, &worker, [&worker] { worker.cancelAll(); },
+        &worker, &PredictionWorker::shapeReady, &worker,
+        [&worker](quint64, Stage stage) {
+          if (stage != Stage::FeatureAnalysis) worker.cancelAll();
+        },
         Qt::DirectConnection);
     const double mean = fixture().model->measurementStatistics.mean(waist());
     const quint64 id = worker.request(waistTarget(mean * 1.1), {});

@@ -139,6 +139,9 @@ private slots:
     for (const MeasurementOutcome& o : pca.measurements)
       QVERIFY(o.achieved == o.afterStage1);
     QVERIFY(fa.featureAnalysisVertices == pca.featureAnalysisVertices);
+    // The one-stage call gives the same body, without the rest of a prediction.
+    QVERIFY(predictor_->featureAnalysis(t) == fa.vertices);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, predictor_->featureAnalysis(Targets(2)));
   }
 
   void bothStage2SolversReachTheTargets() {
