@@ -14,6 +14,10 @@ using Vec3 = Eigen::Vector3d;
 
 constexpr double kCellEdges = 2.0; // grid cell width in mean edge lengths
 
+struct Box {
+  float lo[3], hi[3];
+};
+
 bool segmentCrossesTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
                             const Vec3& c) {
   const Vec3 d = q - p, e1 = b - a, e2 = c - a;
@@ -42,7 +46,7 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
   // Each triangle's bounding box (in float, widened by a rounding step) and plane: a pair whose
   // boxes are apart, or one of which lies wholly on one side of the other's plane, cannot cross,
   // which spares most pairs of a cell the six segment tests.
-  std::vector<std::array<float, 6>> box(faceCount); // lo x y z, hi x y z
+  std::vector<Box> box(faceCount);
   std::vector<Vec3> normal(faceCount);
   std::vector<double> offset(faceCount);
   double edge = 0;
@@ -52,8 +56,8 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
     const Vec3 boxLo = a.cwiseMin(b).cwiseMin(c), boxHi = a.cwiseMax(b).cwiseMax(c);
     const auto ts = std::size_t(t);
     for (int k = 0; k < 3; ++k) {
-      box[ts][std::size_t(k)] = std::nextafter(float(boxLo(k)), -std::numeric_limits<float>::max());
-      box[ts][std::size_t(k + 3)] = std::nextafter(float(boxHi(k)), std::numeric_limits<float>::max());
+      box[ts].lo[k] = std::nextafter(float(boxLo(k)), -std::numeric_limits<float>::max());
+      box[ts].hi[k] = std::nextafter(float(boxHi(k)), std::numeric_limits<float>::max());
     }
     normal[ts] = (b - a).cross(c - a);
     offset[ts] = normal[ts].dot(a);
@@ -62,12 +66,6 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
     edge += (a - b).norm();
   }
   if (!lo.allFinite() || !hi.allFinite()) return found;
-  const auto overlap = [&](std::size_t s, std::size_t t) {
-    const std::array<float, 6>& p = box[s];
-    const std::array<float, 6>& q = box[t];
-    return (p[0] <= q[3]) & (q[0] <= p[3]) & (p[1] <= q[4]) & (q[1] <= p[4]) & (p[2] <= q[5]) &
-           (q[2] <= p[5]);
-  };
   // t's corners all strictly on one side of s's plane.
   const auto oneSide = [&](int s, int t) {
     const auto ss = std::size_t(s);
@@ -100,8 +98,9 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
   };
   std::vector<int> start(std::size_t(cells.prod()) + 1, 0);
   const auto forEachCell = [&](std::size_t t, const auto& visit) {
-    const std::array<float, 6>& b = box[t];
-    const Eigen::Array3i from = cellOf(b[0], b[1], b[2]), to = cellOf(b[3], b[4], b[5]);
+    const Box& b = box[t];
+    const Eigen::Array3i from = cellOf(b.lo[0], b.lo[1], b.lo[2]),
+                         to = cellOf(b.hi[0], b.hi[1], b.hi[2]);
     for (int z = from.z(); z <= to.z(); ++z)
       for (int y = from.y(); y <= to.y(); ++y)
         for (int x = from.x(); x <= to.x(); ++x) visit(index({x, y, z}));
@@ -116,19 +115,57 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
   // Cells in index order, triangles in ascending order within a cell: a fixed order, so the
   // result does not depend on the grid's layout. A pair is tested only in the cell holding the
   // low corner of its boxes' overlap, which both are listed in, so once.
-  for (std::size_t c = 0; c + 1 < start.size(); ++c)
-    for (int x = start[c]; x < start[c + 1]; ++x)
-      for (int y = x + 1; y < start[c + 1]; ++y) {
-        const int s = member[std::size_t(x)], t = member[std::size_t(y)];
-        const auto ss = std::size_t(s), ts = std::size_t(t);
-        if (!overlap(ss, ts)) continue;
-        // Most overlapping pairs are neighbours, which share a corner.
-        bool shares = false;
-        for (int a = 0; a < 3; ++a)
-          shares |= (f(s, a) == f(t, 0)) | (f(s, a) == f(t, 1)) | (f(s, a) == f(t, 2));
-        if (shares) continue;
-        if (index(cellOf(std::max(box[ss][0], box[ts][0]), std::max(box[ss][1], box[ts][1]),
-                         std::max(box[ss][2], box[ts][2]))) != c)
+  // Most pairs of a cell are apart, and most of the others are neighbours. This loop is most of
+  // the test's time: a cell's boxes and corners are copied side by side, and the pairs worth a
+  // closer look are picked without a branch, so that the compiler can vectorise it.
+  std::array<std::vector<float>, 6> bounds; // of the cell's triangles: lo x y z, hi x y z
+  std::array<std::vector<int>, 3> corners;   // and their corners' vertex indices
+  std::vector<unsigned char> candidate;
+  std::vector<int> candidates;
+  for (std::size_t c = 0; c + 1 < start.size(); ++c) {
+    const int first = start[c], n = start[c + 1] - first;
+    if (n < 2) continue;
+    for (auto& b : bounds) b.resize(std::size_t(n));
+    for (auto& k : corners) k.resize(std::size_t(n));
+    candidate.resize(std::size_t(n));
+    candidates.resize(std::size_t(n));
+    for (int k = 0; k < n; ++k) {
+      const auto t = member[std::size_t(first + k)];
+      const Box& b = box[std::size_t(t)];
+      for (int a = 0; a < 3; ++a) {
+        bounds[std::size_t(a)][std::size_t(k)] = b.lo[a];
+        bounds[std::size_t(a + 3)][std::size_t(k)] = b.hi[a];
+        corners[std::size_t(a)][std::size_t(k)] = f(t, a);
+      }
+    }
+    const float *lx = bounds[0].data(), *ly = bounds[1].data(), *lz = bounds[2].data(),
+                *hx = bounds[3].data(), *hy = bounds[4].data(), *hz = bounds[5].data();
+    const int *k0 = corners[0].data(), *k1 = corners[1].data(), *k2 = corners[2].data();
+    unsigned char* pick = candidate.data();
+    for (int x = 0; x + 1 < n; ++x) {
+      const float px = lx[x], py = ly[x], pz = lz[x], qx = hx[x], qy = hy[x], qz = hz[x];
+      const int a = k0[x], b = k1[x], d = k2[x];
+      // Boxes that overlap, of triangles that share no corner.
+      for (int y = x + 1; y < n; ++y) {
+        const bool overlap = (px <= hx[y]) & (lx[y] <= qx) & (py <= hy[y]) & (ly[y] <= qy) &
+                             (pz <= hz[y]) & (lz[y] <= qz);
+        const bool shares = (a == k0[y]) | (a == k1[y]) | (a == k2[y]) | (b == k0[y]) |
+                            (b == k1[y]) | (b == k2[y]) | (d == k0[y]) | (d == k1[y]) |
+                            (d == k2[y]);
+        pick[y] = overlap & !shares;
+      }
+      int count = 0;
+      for (int y = x + 1; y < n; ++y) {
+        candidates[std::size_t(count)] = y;
+        count += pick[y];
+      }
+      const int s = member[std::size_t(first + x)];
+      const auto ss = std::size_t(s);
+      for (int k = 0; k < count; ++k) {
+        const int t = member[std::size_t(first + candidates[std::size_t(k)])];
+        const auto ts = std::size_t(t);
+        if (index(cellOf(std::max(box[ss].lo[0], box[ts].lo[0]), std::max(box[ss].lo[1], box[ts].lo[1]),
+                         std::max(box[ss].lo[2], box[ts].lo[2]))) != c)
           continue;
         if (oneSide(s, t) || oneSide(t, s) || (consider && !consider(s, t))) continue;
         bool cross = false;
@@ -142,6 +179,8 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
           if (int(found.size()) >= maxPairs) return found;
         }
       }
+    }
+  }
   return found;
 }
 
