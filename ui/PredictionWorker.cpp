@@ -128,6 +128,9 @@ void PredictionWorker::execute(const Job& job, const CancellationToken& token) {
       token.throwIfCancelled();
       if (!p.vertices || p.vertices.get() == lastSent) return;
       if (job.featureAnalysisReported && p.stage == Stage::FeatureAnalysis) return;
+      // The result follows at once with this shape: a draft frame of it would only delay the
+      // final one.
+      if (p.stage == Stage::Stage2 && p.stageFinished) return;
       const Clock::time_point now = Clock::now();
       if (!p.stageFinished && now - lastShape < shapeInterval) return;
       lastShape = now;

@@ -72,10 +72,15 @@ private slots:
     worker.setModel(fixture().predictor);
     // As the designer receives them: queued, in the receiver's thread.
     QObject receiver;
-    std::vector<std::pair<Stage, std::shared_ptr<const Vertices>>> received;
+    struct Received {
+      Stage stage;
+      std::shared_ptr<const Vertices> shape;
+      bool finished;
+    };
+    std::vector<Received> received;
     connect(&worker, &PredictionWorker::shapeReady, &receiver,
-            [&](quint64, Stage stage, bool, std::shared_ptr<const Vertices> v) {
-              received.emplace_back(stage, std::move(v));
+            [&](quint64, Stage stage, bool finished, std::shared_ptr<const Vertices> v) {
+              received.push_back({stage, std::move(v), finished});
             });
     QSignalSpy finished(&worker, &PredictionWorker::finished);
     const Targets targets = waistTarget(fixture().model->measurementStatistics.mean(waist()) * 1.1);
@@ -83,16 +88,21 @@ private slots:
     // Computed in request(): it arrives with the first events processed, whatever the thread does.
     QCoreApplication::processEvents();
     QVERIFY(!received.empty());
-    QCOMPARE(received.front().first, Stage::FeatureAnalysis);
-    QVERIFY(*received.front().second == fixture().predictor->featureAnalysis(targets));
+    QCOMPARE(received.front().stage, Stage::FeatureAnalysis);
+    QVERIFY(*received.front().shape == fixture().predictor->featureAnalysis(targets));
     QTRY_VERIFY_WITH_TIMEOUT(finished.count() > 0, 20000);
     QCoreApplication::processEvents();
     const auto output = finished.at(0).at(0).value<std::shared_ptr<const PredictionOutput>>();
-    QVERIFY(*received.front().second == output->result.featureAnalysisVertices);
+    QVERIFY(*received.front().shape == output->result.featureAnalysisVertices);
     QVERIFY(std::count_if(received.begin(), received.end(), [](const auto& r) {
-              return r.first == Stage::FeatureAnalysis;
+              return r.stage == Stage::FeatureAnalysis;
             }) == 1);
-    QCOMPARE(received.back().first, Stage::Stage2);
+    // Stage 1's last shape, not stage 2's: the result carries that one.
+    QVERIFY(std::any_of(received.begin(), received.end(), [&](const auto& r) {
+      return r.stage == Stage::Stage1 && *r.shape == output->result.stage1Vertices;
+    }));
+    QVERIFY(std::none_of(received.begin(), received.end(),
+                         [](const auto& r) { return r.stage == Stage::Stage2 && r.finished; }));
   }
 
   void rapidRequestsCoalesce() {
