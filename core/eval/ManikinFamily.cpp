@@ -14,12 +14,14 @@ namespace mensura {
 ManikinFamily manikinTargets(const Model& model, const ManikinRequest& request) {
   const int k = int(request.keys.size());
   if (k == 0) throw std::invalid_argument("choose at least one key measurement");
+  // Every key checked before any is read: the covariance pairs each key with all the others.
+  for (const int i : request.keys)
+    if (i < 0 || i >= model.measurementCount())
+      throw std::invalid_argument("key measurement " + std::to_string(i) + " is not in the model");
   Eigen::VectorXd mean(k);
   Eigen::MatrixXd covariance(k, k);
   for (int a = 0; a < k; ++a) {
     const int i = request.keys[std::size_t(a)];
-    if (i < 0 || i >= model.measurementCount())
-      throw std::invalid_argument("key measurement " + std::to_string(i) + " is not in the model");
     mean[a] = model.measurementStatistics.mean[i];
     for (int b = 0; b < k; ++b)
       covariance(a, b) = model.measurementStatistics.covariance(i, request.keys[std::size_t(b)]);
