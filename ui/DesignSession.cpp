@@ -97,7 +97,9 @@ LoadedModel prepareModel(std::shared_ptr<const Model> model, QString source) {
 
 DesignSession::DesignSession(QObject* parent) : QObject(parent) {
   clock_.start();
-  parameters_.stage1MeshInterval = 5; // intermediate stage-1 shapes without rebuilding every one
+  // Stage 1's end shape only: rebuilding a mesh every few of its iterations cost the worker 7 %
+  // of its time in the latency probe, for shapes it mostly dropped (one per shapeInterval).
+  parameters_.stage1MeshInterval = 0;
   connect(&worker_, &PredictionWorker::shapeReady, this, &DesignSession::onShape);
   connect(&worker_, &PredictionWorker::finished, this, &DesignSession::onFinished);
   connect(&worker_, &PredictionWorker::failed, this, &DesignSession::onFailed);
