@@ -169,12 +169,13 @@ void Viewport::paintGL() {
   const bool dragging = dragged_ && QGuiApplication::mouseButtons() != Qt::NoButton;
   const bool draftFrame = !finishing_ && (draft_ || dragging);
   scene_.renderer()->SetUseFXAA(!draftFrame);
-  // A draft is drawn at half the size, in the lower-left quarter of VTK's framebuffer, and
-  // scaled up by the blit: a quarter of the fragments. The viewports are restored at once, so
-  // that between frames the camera, picking and the interactor see the whole view.
+  // A draft is drawn at 2/5 of the size, in the lower-left corner of VTK's framebuffer, and
+  // scaled up by the blit: a sixth of the fragments (Mesa's rasteriser threads share the cores
+  // with the prediction). The viewports are restored at once, so that between frames the
+  // camera, picking and the interactor see the whole view.
   const int* size = window_->GetSize();
   const int w = size[0], h = size[1];
-  const int dw = draftFrame ? std::max(1, w / 2) : w, dh = draftFrame ? std::max(1, h / 2) : h;
+  const int dw = draftFrame ? std::max(1, 2 * w / 5) : w, dh = draftFrame ? std::max(1, 2 * h / 5) : h;
   vtkRendererCollection* renderers = window_->GetRenderers();
   if (draftFrame) forEachRenderer(renderers, [&](vtkRenderer* r) {
       r->SetViewport(0.0, 0.0, double(dw) / w, double(dh) / h);

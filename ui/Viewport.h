@@ -44,8 +44,10 @@ public:
   // Call after changing the scene; schedules a repaint.
   void refresh() { update(); }
   // Draft frames, for a body on its way to its final shape and while a mouse button drags the
-  // camera, are drawn at half size and scaled up, without the FXAA pass: on Mesa's software
-  // renderer a finished frame took 34 ms at 448 x 824, without FXAA 21. The next frame after
+  // camera, are drawn at 2/5 of the size and scaled up, without the FXAA pass: on Mesa's
+  // software renderer a finished frame took 34 ms at 448 x 824, without FXAA 21. Smaller than
+  // the half size it was, the draft leaves the prediction more of the cores: in the latency
+  // probe the final frame came ~400 -> ~390 ms after the slider. The next frame after
   // setDraft(false) or the release is finished again.
   void setDraft(bool draft);
   bool draft() const { return draft_; }

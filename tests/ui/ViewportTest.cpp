@@ -78,7 +78,7 @@ private slots:
     // Opaque, not a transparent grab.
     QCOMPARE(image.pixelColor(5, 5).alpha(), 255);
   }
-  // A draft frame is drawn at half size without the edge smoothing, so it differs from the
+  // A draft frame is drawn at 2/5 of the size without the edge smoothing, so it differs from the
   // finished frame; finishedFrame() draws a finished one whatever is on screen, and ending the
   // draft draws finished frames again.
   void draftFramesSkipTheSmoothing() {
@@ -87,9 +87,11 @@ private slots:
     const QImage draft = viewport_->grabFramebuffer();
     QVERIFY(!viewport_->scene().renderer()->GetUseFXAA());
     QVERIFY(draft != finished);
-    // The same body, with rougher edges.
-    QVERIFY(std::abs(bodyPixels(draft) - bodyPixels(finished)) < bodyPixels(finished) / 50);
-    // Drawn at half size and scaled up: nothing of the frame before shows at its edges (its
+    // The same body, with rougher edges: scaled up, its outline spreads by about a pixel (2.5 %
+    // more body pixels at 400 x 500, under 2 % at half size).
+    QVERIFY2(std::abs(bodyPixels(draft) - bodyPixels(finished)) < bodyPixels(finished) / 33,
+             qPrintable(QString("%1 vs %2").arg(bodyPixels(draft)).arg(bodyPixels(finished))));
+    // Drawn smaller and scaled up: nothing of the frame before shows at its edges (its
     // mid-height ring once did, in the top row).
     for (int x = 0; x < draft.width(); ++x)
       for (const int y : {0, draft.height() - 1}) {
