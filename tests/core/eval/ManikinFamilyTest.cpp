@@ -43,7 +43,8 @@ private slots:
     Eigen::Matrix2d covariance;
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b)
-        covariance(a, b) = s.covariance(request_.keys[std::size_t(a)], request_.keys[std::size_t(b)]);
+        covariance(a, b) =
+            s.covariance(request_.keys[std::size_t(a)], request_.keys[std::size_t(b)]);
     const Eigen::Vector2d mean(s.mean[request_.keys[0]], s.mean[request_.keys[1]]);
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     for (Eigen::Index body = 0; body < family.values.rows(); ++body) {
@@ -68,10 +69,8 @@ private slots:
 
   void everyBodyMeetsItsKeys() {
     std::vector<std::pair<int, int>> reported;
-    const std::vector<Manikin> family =
-        predictManikins(*predictor_, request_, [&](int done, int total) {
-          reported.emplace_back(done, total);
-        });
+    const std::vector<Manikin> family = predictManikins(
+        *predictor_, request_, [&](int done, int total) { reported.emplace_back(done, total); });
     const ManikinFamily targets = manikinTargets(*model_, request_);
     QCOMPARE(int(family.size()), 4);
     QCOMPARE(reported, (std::vector<std::pair<int, int>>{{1, 4}, {2, 4}, {3, 4}, {4, 4}}));
@@ -82,7 +81,9 @@ private slots:
         QCOMPARE(*family[b].targets[key], targets.values(Eigen::Index(b), Eigen::Index(a)));
         const double achieved = family[b].result.measurements[key].achieved;
         QVERIFY2(std::abs(achieved - *family[b].targets[key]) < 1.0,
-                 qPrintable(QString("%1: %2 for %3").arg(family[b].name.c_str()).arg(achieved)
+                 qPrintable(QString("%1: %2 for %3")
+                                .arg(family[b].name.c_str())
+                                .arg(achieved)
                                 .arg(*family[b].targets[key])));
       }
       // The other measurements are inferred, not set.
@@ -95,10 +96,13 @@ private slots:
   void cancelStopsTheFamily() {
     CancellationSource source;
     int done = 0;
-    QVERIFY_THROWS_EXCEPTION(Cancelled, predictManikins(*predictor_, request_, [&](int d, int) {
-                               done = d;
-                               source.cancel();
-                             }, source.token()));
+    QVERIFY_THROWS_EXCEPTION(Cancelled, predictManikins(
+                                            *predictor_, request_,
+                                            [&](int d, int) {
+                                              done = d;
+                                              source.cancel();
+                                            },
+                                            source.token()));
     QCOMPARE(done, 1); // the body after the cancel was not predicted
   }
 
@@ -122,8 +126,8 @@ private slots:
       const double stature = csv.number(b, csv.column("target_stature"));
       QVERIFY(std::abs(stature - *family[b].targets[std::size_t(index("stature"))]) < 1e-3);
       const double waist = csv.number(b, csv.column("waist"));
-      QVERIFY(std::abs(waist - family[b].result.measurements[std::size_t(index("waist"))].achieved) <
-              1e-3);
+      QVERIFY(std::abs(waist -
+                       family[b].result.measurements[std::size_t(index("waist"))].achieved) < 1e-3);
     }
   }
 

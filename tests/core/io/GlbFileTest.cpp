@@ -39,8 +39,9 @@ std::vector<T> read(const tinygltf::Model& model, int accessorIndex, int compone
   const tinygltf::Accessor& a = model.accessors.at(std::size_t(accessorIndex));
   const tinygltf::BufferView& view = model.bufferViews.at(std::size_t(a.bufferView));
   std::vector<T> out(a.count * std::size_t(components));
-  std::memcpy(out.data(), model.buffers.at(std::size_t(view.buffer)).data.data() +
-                              view.byteOffset + a.byteOffset,
+  std::memcpy(out.data(),
+              model.buffers.at(std::size_t(view.buffer)).data.data() + view.byteOffset +
+                  a.byteOffset,
               out.size() * sizeof(T));
   return out;
 }
@@ -61,7 +62,8 @@ private slots:
     const int position = p.attributes.at("POSITION");
     const std::vector<float> xyz = read<float>(model, position, 3);
     for (int v = 0; v < 4; ++v)
-      for (int k = 0; k < 3; ++k) QCOMPARE(xyz[std::size_t(3 * v + k)], float(mesh.vertices(v, k)));
+      for (int k = 0; k < 3; ++k)
+        QCOMPARE(xyz[std::size_t(3 * v + k)], float(mesh.vertices(v, k)));
     const tinygltf::Accessor& a = model.accessors.at(std::size_t(position));
     const std::vector<double> lo{0.0, 0.0, 0.0}, hi{1.5, 2.25, 3.0};
     QCOMPARE(a.minValues, lo);
@@ -71,7 +73,8 @@ private slots:
     const std::vector<std::uint32_t> indices = read<std::uint32_t>(model, p.indices, 1);
     QCOMPARE(indices.size(), std::size_t(12));
     for (int t = 0; t < 4; ++t)
-      for (int k = 0; k < 3; ++k) QCOMPARE(int(indices[std::size_t(3 * t + k)]), mesh.faces(t, k));
+      for (int k = 0; k < 3; ++k)
+        QCOMPARE(int(indices[std::size_t(3 * t + k)]), mesh.faces(t, k));
     QVERIFY(model.asset.extras.Type() == tinygltf::NULL_TYPE); // no unit, no up given
   }
 
@@ -90,7 +93,8 @@ private slots:
     const tinygltf::Primitive& p = model.meshes[0].primitives.at(0);
     const std::vector<float> n = read<float>(model, p.attributes.at("NORMAL"), 3);
     for (int v = 0; v < 4; ++v)
-      for (int k = 0; k < 3; ++k) QCOMPARE(n[std::size_t(3 * v + k)], float(normals(v, k)));
+      for (int k = 0; k < 3; ++k)
+        QCOMPARE(n[std::size_t(3 * v + k)], float(normals(v, k)));
     const std::vector<float> rgb = read<float>(model, p.attributes.at("COLOR_0"), 3);
     // The sRGB transfer function undone: 128 -> ((128 / 255 + 0.055) / 1.055)^2.4.
     const double mid = std::pow((128.0 / 255.0 + 0.055) / 1.055, 2.4);
