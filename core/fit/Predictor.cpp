@@ -260,7 +260,9 @@ struct Predictor::Impl {
   PredictionResult predict(const Targets& targets, const PredictionParameters& parameters,
                            const ProgressCallback& progress,
                            const CancellationToken& cancel) const;
-  Vertices featureAnalysisOnly(const Targets& targets, const PredictionParameters& parameters) const;
+  // Predictor::featureAnalysis: begin() and featureAnalysis() alone.
+  Vertices featureAnalysisOnly(const Targets& targets,
+                               const PredictionParameters& parameters) const;
   // Feature analysis (paper §3.3): infer the unset measurements, W = B P, clamp at l.
   State featureAnalysis(const Call& call, PredictionResult& result) const;
   // Far from the mean, feature analysis's own shape can fold (on a small model the skull into

@@ -120,14 +120,14 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
   // closer look are picked without a branch, so that the compiler can vectorise it.
   std::array<std::vector<float>, 6> bounds; // of the cell's triangles: lo x y z, hi x y z
   std::array<std::vector<int>, 3> corners;   // and their corners' vertex indices
-  std::vector<unsigned char> candidate;
-  std::vector<int> candidates;
+  std::vector<unsigned char> worthALook;     // per triangle of the cell: its pair with x is
+  std::vector<int> candidates;               // those triangles, in order
   for (std::size_t c = 0; c + 1 < start.size(); ++c) {
     const int first = start[c], n = start[c + 1] - first;
     if (n < 2) continue;
     for (auto& b : bounds) b.resize(std::size_t(n));
     for (auto& k : corners) k.resize(std::size_t(n));
-    candidate.resize(std::size_t(n));
+    worthALook.resize(std::size_t(n));
     candidates.resize(std::size_t(n));
     for (int k = 0; k < n; ++k) {
       const auto t = member[std::size_t(first + k)];
@@ -141,7 +141,7 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
     const float *lx = bounds[0].data(), *ly = bounds[1].data(), *lz = bounds[2].data(),
                 *hx = bounds[3].data(), *hy = bounds[4].data(), *hz = bounds[5].data();
     const int *k0 = corners[0].data(), *k1 = corners[1].data(), *k2 = corners[2].data();
-    unsigned char* pick = candidate.data();
+    unsigned char* pick = worthALook.data();
     for (int x = 0; x + 1 < n; ++x) {
       const float px = lx[x], py = ly[x], pz = lz[x], qx = hx[x], qy = hy[x], qz = hz[x];
       const int a = k0[x], b = k1[x], d = k2[x];
@@ -164,8 +164,9 @@ std::vector<std::array<int, 2>> intersectingTriangles(const Vertices& v, const F
       for (int k = 0; k < count; ++k) {
         const int t = member[std::size_t(first + candidates[std::size_t(k)])];
         const auto ts = std::size_t(t);
-        if (index(cellOf(std::max(box[ss].lo[0], box[ts].lo[0]), std::max(box[ss].lo[1], box[ts].lo[1]),
-                         std::max(box[ss].lo[2], box[ts].lo[2]))) != c)
+        const Box &p = box[ss], &q = box[ts];
+        if (index(cellOf(std::max(p.lo[0], q.lo[0]), std::max(p.lo[1], q.lo[1]),
+                         std::max(p.lo[2], q.lo[2]))) != c)
           continue;
         if (oneSide(s, t) || oneSide(t, s) || (consider && !consider(s, t))) continue;
         bool cross = false;
