@@ -1,11 +1,12 @@
 #pragma once
 // Predictions off the GUI thread. One background thread runs one job at a time; request()
-// never waits for it (it computes feature analysis alone, about a millisecond). While a slider is dragged requests coalesce: a request replaces the one waiting
-// (the latest value wins) and cancels the running job through its CancellationSource, so the
-// thread always moves on to the newest targets. Shapes are reported as the stages produce them
-// (feature analysis at once, computed by request() itself, then stage 1's and stage 2's
-// intermediate shapes at most every `shapeInterval` and stage 1's last), then the result, which
-// carries the final shape and its linearisations.
+// never waits for it (it computes feature analysis alone, about a millisecond). While a slider
+// is dragged requests coalesce: a request replaces the one waiting (the latest value wins) and
+// cancels the running job through its CancellationSource, so the thread always moves on to the
+// newest targets. Shapes are reported as the stages produce them (feature analysis at once,
+// computed by request() itself, then stage 1's and stage 2's intermediate shapes at most every
+// `shapeInterval` and stage 1's last), then the result, which carries the final shape and its
+// linearisations.
 // A failure is reported as a message; nothing thrown in the thread escapes it.
 
 #include "core/common/Cancellation.h"

@@ -175,7 +175,8 @@ void Viewport::paintGL() {
   // camera, picking and the interactor see the whole view.
   const int* size = window_->GetSize();
   const int w = size[0], h = size[1];
-  const int dw = draftFrame ? std::max(1, 2 * w / 5) : w, dh = draftFrame ? std::max(1, 2 * h / 5) : h;
+  const int dw = draftFrame ? std::max(1, 2 * w / 5) : w;
+  const int dh = draftFrame ? std::max(1, 2 * h / 5) : h;
   vtkRendererCollection* renderers = window_->GetRenderers();
   if (draftFrame) forEachRenderer(renderers, [&](vtkRenderer* r) {
       r->SetViewport(0.0, 0.0, double(dw) / w, double(dh) / h);

@@ -45,10 +45,9 @@ public:
   void refresh() { update(); }
   // Draft frames, for a body on its way to its final shape and while a mouse button drags the
   // camera, are drawn at 2/5 of the size and scaled up, without the FXAA pass: on Mesa's
-  // software renderer a finished frame took 34 ms at 448 x 824, without FXAA 21. Smaller than
-  // the half size it was, the draft leaves the prediction more of the cores: in the latency
-  // probe the final frame came ~400 -> ~390 ms after the slider. The next frame after
-  // setDraft(false) or the release is finished again.
+  // software renderer a finished frame took 34 ms at 448 x 824, without FXAA 21, and the
+  // rasteriser threads share the cores with the prediction, so a draft has a sixth of the
+  // fragments to fill. The next frame after setDraft(false) or the release is finished again.
   void setDraft(bool draft);
   bool draft() const { return draft_; }
   // The view as a finished frame, whatever is on screen: for screenshots.

@@ -78,9 +78,9 @@ private slots:
     // Opaque, not a transparent grab.
     QCOMPARE(image.pixelColor(5, 5).alpha(), 255);
   }
-  // A draft frame is drawn at 2/5 of the size without the edge smoothing, so it differs from the
-  // finished frame; finishedFrame() draws a finished one whatever is on screen, and ending the
-  // draft draws finished frames again.
+  // A draft frame is drawn at 2/5 of the size without the edge smoothing, so it differs from
+  // the finished frame; finishedFrame() draws a finished one whatever is on screen, and ending
+  // the draft draws finished frames again.
   void draftFramesSkipTheSmoothing() {
     const QImage finished = viewport_->grabFramebuffer();
     viewport_->setDraft(true);

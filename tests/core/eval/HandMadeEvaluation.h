@@ -51,10 +51,11 @@ inline EvaluationResult handMade() {
   ProtocolRun real;
   real.protocol = parseProtocols("real").front();
   real.inputs.resize(2);
-  real.outcomes = {{outcome(Method::FeatureAnalysis, {4.0, 8.0}, 0.02, false, DistanceSummary{2, 3, 10}),
-                    outcome(Method::Full, {0.004, 1.0}, 2.0, false, DistanceSummary{1, 2, 5})},
-                   {outcome(Method::FeatureAnalysis, {6.0, 12.0}, 0.02, false, DistanceSummary{4, 4, 7}),
-                    outcome(Method::Full, {0.002, 3.0}, 2.0, false, DistanceSummary{3, 2, 6})}};
+  real.outcomes = {
+      {outcome(Method::FeatureAnalysis, {4.0, 8.0}, 0.02, false, DistanceSummary{2, 3, 10}),
+       outcome(Method::Full, {0.004, 1.0}, 2.0, false, DistanceSummary{1, 2, 5})},
+      {outcome(Method::FeatureAnalysis, {6.0, 12.0}, 0.02, false, DistanceSummary{4, 4, 7}),
+       outcome(Method::Full, {0.002, 3.0}, 2.0, false, DistanceSummary{3, 2, 6})}};
   r.protocols = {close, real};
   return r;
 }
